@@ -1,0 +1,1 @@
+//! Criterion benchmarks for rcpso live in `benches/`; this library is empty.

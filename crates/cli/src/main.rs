@@ -1,0 +1,2 @@
+//! The `rcpso` command line.
+fn main() {}

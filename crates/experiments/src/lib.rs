@@ -1,0 +1,3 @@
+//! Scenarios and records for reproducing the RCPSO paper's experiments.
+//!
+//! Filled by the experiments issue.

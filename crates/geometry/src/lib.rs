@@ -1,0 +1,28 @@
+//! Free space for rcpso: map files, obstacle growing and the MAKLINK decomposition.
+//!
+//! The pipeline of this crate, in the order a map goes through it:
+//!
+//! 1. [`map`]: a TOML map file is parsed and validated into a [`Map`]; repairs
+//!    (dropped vertices, merged obstacles) come back as [`Note`]s.
+//! 2. [`grow`]: obstacles are grown by the robot's radius (a Minkowski sum with a
+//!    circumscribed polygonal disk, so the result contains the exact grown shape).
+//! 3. [`maklink`]: the free space is cut into convex cells by MAKLINK free links;
+//!    the result is a [`Decomposition`].
+//!
+//! The crate does no file I/O and prints nothing: callers hand it text and get
+//! values or typed errors back.
+#![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used, clippy::panic))]
+
+pub mod maklink;
+pub mod map;
+pub mod polygon;
+pub mod predicates;
+
+pub use maklink::{Cell, Decomposition, Link, LinkEnd, LinkKind, Wall};
+pub use map::{Map, Obstacle, PinnedLink};
+pub use polygon::{Bounds, Polygon};
+
+/// A point in the plane, in map units (the paper's metres).
+pub type Point = nalgebra::Point2<f64>;
+/// A vector in the plane.
+pub type Vector = nalgebra::Vector2<f64>;

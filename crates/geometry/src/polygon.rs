@@ -1,0 +1,234 @@
+//! Simple polygons and axis-aligned bounds.
+
+use serde::{Deserialize, Serialize};
+
+use crate::Point;
+use crate::predicates::{Orientation, on_segment, orient};
+
+/// An axis-aligned rectangle: the workspace of a map.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Bounds {
+    /// The lower-left corner.
+    pub min: Point,
+    /// The upper-right corner.
+    pub max: Point,
+}
+
+impl Bounds {
+    /// Width and height.
+    pub fn size(&self) -> (f64, f64) {
+        (self.max.x - self.min.x, self.max.y - self.min.y)
+    }
+
+    /// The area.
+    pub fn area(&self) -> f64 {
+        let (w, h) = self.size();
+        w * h
+    }
+
+    /// Whether `p` lies in the closed rectangle.
+    pub fn contains(&self, p: Point) -> bool {
+        p.x >= self.min.x && p.x <= self.max.x && p.y >= self.min.y && p.y <= self.max.y
+    }
+
+    /// Whether `p` lies strictly inside (not on a wall).
+    pub fn contains_strictly(&self, p: Point) -> bool {
+        p.x > self.min.x && p.x < self.max.x && p.y > self.min.y && p.y < self.max.y
+    }
+
+    /// Whether `p` lies on one of the four walls.
+    pub fn on_wall(&self, p: Point) -> bool {
+        self.contains(p) && !self.contains_strictly(p)
+    }
+
+    /// The four corners, counter-clockwise from `min`.
+    pub fn corners(&self) -> [Point; 4] {
+        [
+            self.min,
+            Point::new(self.max.x, self.min.y),
+            self.max,
+            Point::new(self.min.x, self.max.y),
+        ]
+    }
+}
+
+/// Where a point lies with respect to a polygon.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Location {
+    /// Strictly inside.
+    Inside,
+    /// On the boundary.
+    Boundary,
+    /// Strictly outside.
+    Outside,
+}
+
+/// A simple polygon with its vertices in counter-clockwise order.
+///
+/// Invariants (upheld by every constructor in this crate that returns one for a map):
+/// at least three vertices, no repeated consecutive vertex, positive area. The type
+/// itself only guarantees counter-clockwise order; [`Polygon::new`] reorders a
+/// clockwise input.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Polygon {
+    vertices: Vec<Point>,
+}
+
+impl Polygon {
+    /// A polygon from vertices in either winding; a clockwise ring is reversed.
+    pub fn new(mut vertices: Vec<Point>) -> Self {
+        if signed_area(&vertices) < 0.0 {
+            vertices.reverse();
+        }
+        Polygon { vertices }
+    }
+
+    /// The vertices, counter-clockwise.
+    pub fn vertices(&self) -> &[Point] {
+        &self.vertices
+    }
+
+    /// Number of vertices.
+    pub fn len(&self) -> usize {
+        self.vertices.len()
+    }
+
+    /// Whether the polygon has no vertices.
+    pub fn is_empty(&self) -> bool {
+        self.vertices.is_empty()
+    }
+
+    /// Vertex `i`, with wrap-around.
+    pub fn vertex(&self, i: usize) -> Point {
+        self.vertices[i % self.vertices.len()]
+    }
+
+    /// The edges `(v[i], v[i+1])`, the last one closing the ring.
+    pub fn edges(&self) -> impl Iterator<Item = (Point, Point)> + '_ {
+        let n = self.vertices.len();
+        (0..n).map(move |i| (self.vertices[i], self.vertices[(i + 1) % n]))
+    }
+
+    /// The (positive) area.
+    pub fn area(&self) -> f64 {
+        signed_area(&self.vertices).abs()
+    }
+
+    /// The smallest bounds containing the polygon.
+    pub fn bounds(&self) -> Bounds {
+        let mut min = Point::new(f64::INFINITY, f64::INFINITY);
+        let mut max = Point::new(f64::NEG_INFINITY, f64::NEG_INFINITY);
+        for v in &self.vertices {
+            min.x = min.x.min(v.x);
+            min.y = min.y.min(v.y);
+            max.x = max.x.max(v.x);
+            max.y = max.y.max(v.y);
+        }
+        Bounds { min, max }
+    }
+
+    /// Whether the vertex `i` is convex (its interior angle is below 180°).
+    pub fn is_convex_vertex(&self, i: usize) -> bool {
+        let n = self.vertices.len();
+        let prev = self.vertices[(i + n - 1) % n];
+        let next = self.vertices[(i + 1) % n];
+        orient(prev, self.vertices[i], next) == Orientation::Left
+    }
+
+    /// Whether every vertex is convex or straight (no reflex vertex).
+    pub fn is_convex(&self) -> bool {
+        let n = self.vertices.len();
+        (0..n).all(|i| {
+            let prev = self.vertices[(i + n - 1) % n];
+            let next = self.vertices[(i + 1) % n];
+            orient(prev, self.vertices[i], next) != Orientation::Right
+        })
+    }
+
+    /// Where `p` lies: exact on the boundary, by crossing number elsewhere.
+    pub fn locate(&self, p: Point) -> Location {
+        let mut inside = false;
+        for (a, b) in self.edges() {
+            if on_segment(a, b, p) {
+                return Location::Boundary;
+            }
+            // Half-open rule on y; the side test is exact.
+            if (a.y > p.y) != (b.y > p.y) {
+                let side = orient(a, b, p);
+                let upward = b.y > a.y;
+                if (upward && side == Orientation::Left) || (!upward && side == Orientation::Right)
+                {
+                    inside = !inside;
+                }
+            }
+        }
+        if inside {
+            Location::Inside
+        } else {
+            Location::Outside
+        }
+    }
+}
+
+/// Signed area of a ring (positive when counter-clockwise).
+pub fn signed_area(ring: &[Point]) -> f64 {
+    let n = ring.len();
+    let mut twice = 0.0;
+    for i in 0..n {
+        let a = ring[i];
+        let b = ring[(i + 1) % n];
+        twice += a.x * b.y - b.x * a.y;
+    }
+    twice / 2.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn square() -> Polygon {
+        // Given clockwise on purpose.
+        Polygon::new(vec![
+            Point::new(0.0, 0.0),
+            Point::new(0.0, 2.0),
+            Point::new(2.0, 2.0),
+            Point::new(2.0, 0.0),
+        ])
+    }
+
+    #[test]
+    fn clockwise_input_is_reversed() {
+        let sq = square();
+        assert!(signed_area(sq.vertices()) > 0.0);
+        assert_eq!(sq.area(), 4.0);
+        assert!(sq.is_convex());
+        assert!((0..4).all(|i| sq.is_convex_vertex(i)));
+    }
+
+    #[test]
+    fn locate_points() {
+        let sq = square();
+        assert_eq!(sq.locate(Point::new(1.0, 1.0)), Location::Inside);
+        assert_eq!(sq.locate(Point::new(2.0, 1.0)), Location::Boundary);
+        assert_eq!(sq.locate(Point::new(0.0, 0.0)), Location::Boundary);
+        assert_eq!(sq.locate(Point::new(3.0, 1.0)), Location::Outside);
+        assert_eq!(sq.locate(Point::new(1.0, 2.5)), Location::Outside);
+    }
+
+    #[test]
+    fn concave_vertex_is_not_convex() {
+        let l = Polygon::new(vec![
+            Point::new(0.0, 0.0),
+            Point::new(2.0, 0.0),
+            Point::new(2.0, 1.0),
+            Point::new(1.0, 1.0),
+            Point::new(1.0, 2.0),
+            Point::new(0.0, 2.0),
+        ]);
+        assert!(!l.is_convex());
+        assert!(!l.is_convex_vertex(3));
+        assert!(l.is_convex_vertex(2));
+        assert_eq!(l.locate(Point::new(1.5, 1.5)), Location::Outside);
+        assert_eq!(l.locate(Point::new(0.5, 1.5)), Location::Inside);
+    }
+}
