@@ -1,0 +1,3 @@
+//! Integration tests of rcpso-geometry (one test binary for the crate).
+mod maklink;
+mod map;

@@ -1,0 +1,1 @@
+//! Map files: parsing, refusals, repairs, growing.

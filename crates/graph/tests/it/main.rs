@@ -1,0 +1,1 @@
+//! Integration tests of rcpso-graph (one test binary for the crate).

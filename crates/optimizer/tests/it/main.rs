@@ -1,0 +1,1 @@
+//! Integration tests of rcpso-optimizer (one test binary for the crate).
