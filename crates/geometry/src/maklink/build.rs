@@ -1,0 +1,442 @@
+//! The greedy MAKLINK construction: pinned links first, then candidates shortest first.
+
+use std::cmp::{Ordering, Reverse};
+use std::collections::{BinaryHeap, HashMap};
+
+use rstar::RTree;
+use rstar::primitives::GeomWithData;
+
+use super::fan::Fan;
+use super::index::SegmentIndex;
+use super::{Link, LinkEnd, LinkKind, PinnedLinkError, PinnedLinkProblem, Wall};
+use crate::predicates::{Orientation, SegmentContact, orient, segment_contact};
+use crate::{Bounds, PinnedLink, Point, Polygon};
+
+/// An end of a link while it is being built.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum End {
+    /// A vertex, by global vertex id.
+    Vertex(usize),
+    /// A point on a wall.
+    Wall(Wall, Point),
+}
+
+/// Why a segment is not a free link.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Blocked {
+    /// It leaves the free space at a vertex end, or meets an edge of this obstacle.
+    Obstacle(usize),
+    /// It crosses (or overlaps) the accepted link with this index.
+    Link(usize),
+}
+
+/// The free space of a map while links are added: vertices with their fans, an index of
+/// obstacle edges and one of accepted links.
+pub(crate) struct FreeSpace<'a> {
+    pub(crate) bounds: Bounds,
+    pub(crate) obstacles: &'a [Polygon],
+    /// Global vertex id of vertex 0 of each obstacle.
+    offsets: Vec<usize>,
+    /// Obstacle of each global vertex.
+    owner: Vec<usize>,
+    pub(crate) positions: Vec<Point>,
+    fans: Vec<Fan>,
+    by_position: HashMap<(u64, u64), usize>,
+    /// Edge `g` runs from vertex `g` to the next vertex of its obstacle.
+    edges: SegmentIndex,
+    accepted: SegmentIndex,
+    pub(crate) links: Vec<Link>,
+}
+
+fn key(p: Point) -> (u64, u64) {
+    // +0.0 and -0.0 are the same point.
+    ((p.x + 0.0).to_bits(), (p.y + 0.0).to_bits())
+}
+
+impl<'a> FreeSpace<'a> {
+    pub(crate) fn new(bounds: Bounds, obstacles: &'a [Polygon]) -> Self {
+        let (w, h) = bounds.size();
+        let scale = w.abs().max(h.abs()).max(bounds.min.coords.abs().max());
+        let mut offsets = Vec::with_capacity(obstacles.len());
+        let mut owner = Vec::new();
+        let mut positions = Vec::new();
+        let mut fans = Vec::new();
+        let mut segments = Vec::new();
+        for (o, poly) in obstacles.iter().enumerate() {
+            offsets.push(positions.len());
+            let vs = poly.vertices();
+            let n = vs.len();
+            for i in 0..n {
+                owner.push(o);
+                positions.push(vs[i]);
+                fans.push(Fan::new(vs[(i + n - 1) % n], vs[(i + 1) % n]));
+                segments.push((vs[i], vs[(i + 1) % n]));
+            }
+        }
+        let by_position = positions.iter().enumerate().map(|(g, &p)| (key(p), g)).collect();
+        FreeSpace {
+            bounds,
+            obstacles,
+            offsets,
+            owner,
+            positions,
+            fans,
+            by_position,
+            edges: SegmentIndex::new(segments, scale),
+            accepted: SegmentIndex::new(Vec::new(), scale),
+            links: Vec::new(),
+        }
+    }
+
+    fn vertex_count(&self) -> usize {
+        self.positions.len()
+    }
+
+    fn local(&self, g: usize) -> (usize, usize) {
+        let o = self.owner[g];
+        (o, g - self.offsets[o])
+    }
+
+    /// The global id of the previous vertex on the same obstacle.
+    fn prev(&self, g: usize) -> usize {
+        let o = self.owner[g];
+        let start = self.offsets[o];
+        let n = self.obstacles[o].len();
+        start + (g - start + n - 1) % n
+    }
+
+    fn next(&self, g: usize) -> usize {
+        let o = self.owner[g];
+        let start = self.offsets[o];
+        let n = self.obstacles[o].len();
+        start + (g - start + 1) % n
+    }
+
+    fn point(&self, end: End) -> Point {
+        match end {
+            End::Vertex(g) => self.positions[g],
+            End::Wall(_, p) => p,
+        }
+    }
+
+    fn link_end(&self, end: End) -> LinkEnd {
+        match end {
+            End::Vertex(g) => {
+                let (obstacle, vertex) = self.local(g);
+                LinkEnd::Vertex { obstacle, vertex }
+            }
+            End::Wall(w, _) => LinkEnd::Wall(w),
+        }
+    }
+
+    /// What a point of a pinned link is: an obstacle vertex or a wall point.
+    fn resolve(&self, p: Point) -> Option<End> {
+        if let Some(&g) = self.by_position.get(&key(p)) {
+            return Some(End::Vertex(g));
+        }
+        let b = &self.bounds;
+        if !b.on_wall(p) {
+            return None;
+        }
+        let wall = if p.x == b.min.x {
+            Wall::Left
+        } else if p.x == b.max.x {
+            Wall::Right
+        } else if p.y == b.min.y {
+            Wall::Bottom
+        } else {
+            Wall::Top
+        };
+        Some(End::Wall(wall, p))
+    }
+
+    /// Whether vertex `g` still has a free sector larger than 180°.
+    fn needs_link(&self, g: usize) -> bool {
+        self.fans[g].has_reflex(self.positions[g])
+    }
+
+    /// The free sector at a vertex end that holds the direction to `towards`.
+    fn sector(&self, end: End, towards: Point) -> Result<Option<(usize, usize)>, Blocked> {
+        match end {
+            End::Vertex(g) => self.fans[g]
+                .sector_of(self.positions[g], towards)
+                .map(|s| Some((g, s)))
+                .ok_or(Blocked::Obstacle(self.owner[g])),
+            End::Wall(..) => Ok(None),
+        }
+    }
+
+    /// Whether the segment between two ends meets an obstacle anywhere but at its ends'
+    /// own vertices (which the sector tests cover).
+    fn first_obstacle_hit(&self, a: End, b: End) -> Option<usize> {
+        let (pa, pb) = (self.point(a), self.point(b));
+        let incident = |e: usize| {
+            [a, b].iter().any(|end| match *end {
+                End::Vertex(g) => e == g || e == self.prev(g),
+                End::Wall(..) => false,
+            })
+        };
+        let mut hit = None;
+        self.edges.for_each_near(pa, pb, |e, (c, d)| {
+            if incident(e) || segment_contact(pa, pb, c, d) == SegmentContact::Disjoint {
+                true
+            } else {
+                hit = Some(self.owner[e]);
+                false
+            }
+        });
+        hit
+    }
+
+    /// The first accepted link that the segment crosses or overlaps; sharing an end is fine.
+    fn first_link_hit(&self, a: Point, b: Point) -> Option<usize> {
+        let mut hit = None;
+        self.accepted.for_each_near(a, b, |id, (c, d)| {
+            let clear = match segment_contact(a, b, c, d) {
+                SegmentContact::Disjoint => true,
+                SegmentContact::Proper => false,
+                SegmentContact::Touch => shares_end_only(a, b, c, d),
+            };
+            if !clear {
+                hit = Some(id);
+            }
+            clear
+        });
+        hit
+    }
+
+    /// Checks a candidate link; on success returns the free sectors it splits at its
+    /// vertex ends.
+    fn check(&self, a: End, b: End) -> Result<[Option<(usize, usize)>; 2], Blocked> {
+        let (pa, pb) = (self.point(a), self.point(b));
+        let sa = self.sector(a, pb)?;
+        let sb = self.sector(b, pa)?;
+        if let Some(o) = self.first_obstacle_hit(a, b) {
+            return Err(Blocked::Obstacle(o));
+        }
+        if let Some(l) = self.first_link_hit(pa, pb) {
+            return Err(Blocked::Link(l));
+        }
+        Ok([sa, sb])
+    }
+
+    fn insert(&mut self, from: End, to: End, kind: LinkKind, sectors: [Option<(usize, usize)>; 2]) {
+        let (pf, pt) = (self.point(from), self.point(to));
+        if let Some((g, s)) = sectors[0] {
+            self.fans[g].split(s, pt);
+        }
+        if let Some((g, s)) = sectors[1] {
+            self.fans[g].split(s, pf);
+        }
+        self.accepted.push(pf, pt);
+        self.links.push(Link {
+            from: pf,
+            to: pt,
+            kind,
+            ends: [self.link_end(from), self.link_end(to)],
+        });
+    }
+
+    /// Adds the pinned links, in order, checking each.
+    pub(crate) fn pin(&mut self, pinned: &[PinnedLink]) -> Result<(), PinnedLinkError> {
+        for (index, link) in pinned.iter().enumerate() {
+            let fail = |problem| PinnedLinkError { index, problem };
+            let from = self
+                .resolve(link.from)
+                .ok_or(fail(PinnedLinkProblem::LooseEnd { end: 0 }))?;
+            let to = self
+                .resolve(link.to)
+                .ok_or(fail(PinnedLinkProblem::LooseEnd { end: 1 }))?;
+            let along_one_wall = matches!((from, to), (End::Wall(w1, _), End::Wall(w2, _)) if w1 == w2);
+            if link.from == link.to || along_one_wall {
+                return Err(fail(PinnedLinkProblem::Degenerate));
+            }
+            let sectors = self.check(from, to).map_err(|blocked| match blocked {
+                Blocked::Obstacle(obstacle) => fail(PinnedLinkProblem::CutsObstacle { obstacle }),
+                Blocked::Link(other) => fail(PinnedLinkProblem::Crosses { other }),
+            })?;
+            self.insert(from, to, LinkKind::Pinned, sectors);
+        }
+        Ok(())
+    }
+
+    /// Completes the decomposition: candidates shortest first, each accepted if it is free,
+    /// crosses no accepted link and splits a sector larger than 180° at a vertex end.
+    ///
+    /// Returns the vertices still needing a link if candidates run out (none on any map
+    /// we know of; the caller reports it).
+    pub(crate) fn complete(&mut self) -> Vec<usize> {
+        let n = self.vertex_count();
+        let tree = RTree::bulk_load(
+            self.positions
+                .iter()
+                .enumerate()
+                .map(|(g, p)| GeomWithData::new([p.x, p.y], g))
+                .collect(),
+        );
+        let mut streams: Vec<_> = (0..n).map(|_| None).collect();
+        let mut heap = BinaryHeap::new();
+        let mut needy = 0usize;
+        for g in 0..n {
+            if !self.needs_link(g) {
+                continue;
+            }
+            needy += 1;
+            let p = self.positions[g];
+            for (wall, foot) in self.wall_feet(p) {
+                heap.push(Reverse(Candidate::new(
+                    nalgebra::distance(&p, &foot),
+                    Kind::Wall(g, wall, foot),
+                )));
+            }
+            let mut stream = tree.nearest_neighbor_iter(&[p.x, p.y]);
+            self.push_next(&mut heap, g, &mut stream);
+            streams[g] = Some(stream);
+        }
+        while needy > 0 {
+            let Some(Reverse(cand)) = heap.pop() else {
+                break;
+            };
+            let (a, b, source) = match cand.kind {
+                Kind::Wall(g, wall, foot) => (End::Vertex(g), End::Wall(wall, foot), None),
+                Kind::Pair(g, h) => (End::Vertex(g), End::Vertex(h), Some(g)),
+            };
+            let ends = [a, b];
+            let was_needy = ends.map(|e| matches!(e, End::Vertex(g) if self.needs_link(g)));
+            if was_needy.iter().any(|&x| x) {
+                if let Ok(sectors) = self.check(a, b) {
+                    let splits_reflex = sectors.iter().any(|s| {
+                        s.is_some_and(|(g, i)| self.fans[g].sector_is_reflex(self.positions[g], i))
+                    });
+                    if splits_reflex {
+                        let (from, to) = self.orient_generated(a, b);
+                        let kind = match b {
+                            End::Wall(..) => LinkKind::Wall,
+                            End::Vertex(_) => LinkKind::Obstacle,
+                        };
+                        let sectors = if from == a { sectors } else { [sectors[1], sectors[0]] };
+                        self.insert(from, to, kind, sectors);
+                        for (end, was) in ends.iter().zip(was_needy) {
+                            if let End::Vertex(g) = *end {
+                                if was && !self.needs_link(g) {
+                                    needy -= 1;
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+            if let Some(g) = source {
+                if self.needs_link(g) {
+                    if let Some(stream) = streams[g].as_mut() {
+                        self.push_next(&mut heap, g, stream);
+                    }
+                } else {
+                    streams[g] = None;
+                }
+            }
+        }
+        (0..n).filter(|&g| self.needs_link(g)).collect()
+    }
+
+    /// Pushes the next vertex-vertex candidate of `g`'s nearest-first stream.
+    fn push_next<'t>(
+        &self,
+        heap: &mut BinaryHeap<Reverse<Candidate>>,
+        g: usize,
+        stream: &mut impl Iterator<Item = &'t GeomWithData<[f64; 2], usize>>,
+    ) {
+        let (prev, next) = (self.prev(g), self.next(g));
+        for item in stream {
+            let h = item.data;
+            if h == g || h == prev || h == next {
+                continue;
+            }
+            let d = nalgebra::distance(&self.positions[g], &self.positions[h]);
+            heap.push(Reverse(Candidate::new(d, Kind::Pair(g, h))));
+            return;
+        }
+    }
+
+    /// The perpendicular feet of `p` on the four walls.
+    fn wall_feet(&self, p: Point) -> [(Wall, Point); 4] {
+        let b = &self.bounds;
+        [
+            (Wall::Left, Point::new(b.min.x, p.y)),
+            (Wall::Right, Point::new(b.max.x, p.y)),
+            (Wall::Bottom, Point::new(p.x, b.min.y)),
+            (Wall::Top, Point::new(p.x, b.max.y)),
+        ]
+    }
+
+    /// Orientation of a generated link: from the vertex on the obstacle listed first (the
+    /// lower vertex index on one obstacle); a wall link runs from its vertex to the wall.
+    fn orient_generated(&self, a: End, b: End) -> (End, End) {
+        match (a, b) {
+            (End::Vertex(g), End::Vertex(h)) if self.local(h) < self.local(g) => (b, a),
+            _ => (a, b),
+        }
+    }
+}
+
+/// For touching segments: whether they only share an end, without overlapping.
+fn shares_end_only(a: Point, b: Point, c: Point, d: Point) -> bool {
+    let (shared, p, q) = if a == c {
+        (a, b, d)
+    } else if a == d {
+        (a, b, c)
+    } else if b == c {
+        (b, a, d)
+    } else if b == d {
+        (b, a, c)
+    } else {
+        return false;
+    };
+    // Overlap: the two other ends lie on the same ray from the shared end.
+    !(orient(shared, p, q) == Orientation::Collinear && (p - shared).dot(&(q - shared)) > 0.0)
+}
+
+#[derive(Clone, Copy, Debug)]
+enum Kind {
+    /// Vertex to vertex; the first is the one whose stream produced it.
+    Pair(usize, usize),
+    /// Vertex to the foot of its perpendicular on a wall.
+    Wall(usize, Wall, Point),
+}
+
+/// A candidate link in the global queue, ordered by length, then by a deterministic key.
+#[derive(Clone, Copy, Debug)]
+struct Candidate {
+    length: f64,
+    key: (u8, usize, usize),
+    kind: Kind,
+}
+
+impl Candidate {
+    fn new(length: f64, kind: Kind) -> Self {
+        let key = match kind {
+            Kind::Pair(g, h) => (0, g.min(h), g.max(h)),
+            Kind::Wall(g, wall, _) => (1, g, wall as usize),
+        };
+        Candidate { length, key, kind }
+    }
+}
+
+impl PartialEq for Candidate {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+impl Eq for Candidate {}
+impl PartialOrd for Candidate {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for Candidate {
+    fn cmp(&self, other: &Self) -> Ordering {
+        self.length
+            .total_cmp(&other.length)
+            .then(self.key.cmp(&other.key))
+    }
+}

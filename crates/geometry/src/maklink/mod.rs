@@ -1,0 +1,255 @@
+//! The MAKLINK decomposition of the free space into convex cells (Habib & Asama; the
+//! construction of Tan et al. that the RCPSO paper uses).
+//!
+//! # The rule
+//! Free links join an obstacle vertex to another obstacle vertex (of any obstacle, the same
+//! one across a concave pocket included) or to a wall (the perpendicular foot), pass only
+//! through free space (they may not touch an obstacle anywhere but at their own ends) and
+//! never cross or overlap each other. Pinned links come first, as the map gives them.
+//! Then, shortest first, a candidate is accepted only if it crosses no accepted link and
+//! splits a free-space angle larger than 180° at one of its obstacle-vertex ends; the
+//! construction ends when no obstacle vertex has such an angle. Every free cell is then
+//! convex: its corners are obstacle vertices (free angles of at most 180°), wall feet
+//! (90°) and corners of the bounds (90°), and it has no hole, since a hole's boundary
+//! would have a corner of more than 180° as seen from the cell.
+//!
+//! Ties in length are broken by vertex indices, so the result is deterministic.
+//!
+//! # Orientation
+//! A pinned link keeps the orientation of the file. A generated link between two
+//! vertices runs from the vertex of the obstacle listed first in the map (on one
+//! obstacle, from the lower vertex index); a wall link runs from its vertex to the wall.
+//!
+//! # Speed
+//! Candidates come lazily: each vertex that still needs a link streams its nearest
+//! vertices from an R-tree (rstar), and a global queue merges the streams, so the global
+//! order is shortest first while most vertices look at only a few neighbours. Segment
+//! tests against obstacle edges and accepted links go through parry's BVH, with the
+//! final decision by exact predicates.
+
+mod build;
+mod cells;
+mod fan;
+mod index;
+
+use serde::{Deserialize, Serialize};
+
+use crate::{Bounds, Map, PinnedLink, Point, Polygon};
+
+/// What a free link was made from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum LinkKind {
+    /// Joins two obstacle vertices.
+    Obstacle,
+    /// Joins an obstacle vertex to a wall, perpendicular to it.
+    Wall,
+    /// Given in the map file.
+    Pinned,
+}
+
+/// One of the four walls of the bounds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Wall {
+    /// `x = min.x`.
+    Left,
+    /// `x = max.x`.
+    Right,
+    /// `y = min.y`.
+    Bottom,
+    /// `y = max.y`.
+    Top,
+}
+
+/// What a free link ends at.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum LinkEnd {
+    /// Vertex `vertex` of obstacle `obstacle` (indices into the map's obstacles and
+    /// that obstacle's counter-clockwise vertices).
+    Vertex {
+        /// Index of the obstacle in the map.
+        obstacle: usize,
+        /// Index of the vertex in the obstacle's polygon.
+        vertex: usize,
+    },
+    /// A point on a wall.
+    Wall(Wall),
+}
+
+/// A free link: a segment through free space between two obstacle vertices or an
+/// obstacle vertex and a wall. Its orientation is `from -> to`: the path point at
+/// parameter p is `from + (to - from) * p`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Link {
+    /// Where p = 0.
+    pub from: Point,
+    /// Where p = 1.
+    pub to: Point,
+    /// How the link came to be.
+    pub kind: LinkKind,
+    /// What `from` and `to` are, in that order.
+    pub ends: [LinkEnd; 2],
+}
+
+impl Link {
+    /// The midpoint, the link's node in the network graph.
+    pub fn midpoint(&self) -> Point {
+        nalgebra::center(&self.from, &self.to)
+    }
+
+    /// The length.
+    pub fn length(&self) -> f64 {
+        nalgebra::distance(&self.from, &self.to)
+    }
+
+    /// The point at parameter `p` (0 at `from`, 1 at `to`).
+    pub fn at(&self, p: f64) -> Point {
+        self.from + (self.to - self.from) * p
+    }
+}
+
+/// A convex free cell: a face of the subdivision of the bounds by obstacle edges,
+/// walls and free links.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Cell {
+    /// The cell's boundary, counter-clockwise.
+    pub polygon: Polygon,
+    /// The free links on the cell's boundary (indices into [`Decomposition::links`]),
+    /// in counter-clockwise order.
+    pub links: Vec<usize>,
+}
+
+/// The MAKLINK decomposition of a map's free space.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Decomposition {
+    /// The workspace.
+    pub bounds: Bounds,
+    /// The obstacles, as grown and merged (the map's).
+    pub obstacles: Vec<Polygon>,
+    /// The free links: pinned ones first, in file order, then the generated ones,
+    /// shortest first.
+    pub links: Vec<Link>,
+    /// The free cells.
+    pub cells: Vec<Cell>,
+}
+
+/// What is wrong with a pinned link.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum PinnedLinkProblem {
+    /// An end (0 = `from`, 1 = `to`) is neither an obstacle vertex nor on a wall.
+    #[error("its {} end is neither an obstacle vertex nor on a wall", if *end == 0 { "`from`" } else { "`to`" })]
+    LooseEnd {
+        /// 0 for `from`, 1 for `to`.
+        end: usize,
+    },
+    /// It has zero length or runs along a wall.
+    #[error("it has zero length or runs along a wall")]
+    Degenerate,
+    /// It cuts or touches this obstacle (index in the map's obstacles).
+    #[error("it cuts obstacle {obstacle}")]
+    CutsObstacle {
+        /// The obstacle's index.
+        obstacle: usize,
+    },
+    /// It crosses or overlaps an earlier pinned link.
+    #[error("it crosses pinned link {other}")]
+    Crosses {
+        /// The other pinned link's index.
+        other: usize,
+    },
+}
+
+/// A pinned link that cannot be a free link.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("pinned link {index}: {problem}")]
+pub struct PinnedLinkError {
+    /// Index of the pinned link, in file order.
+    pub index: usize,
+    /// What is wrong with it.
+    pub problem: PinnedLinkProblem,
+}
+
+/// Why a decomposition could not be built.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum MaklinkError {
+    /// A pinned link is invalid.
+    #[error(transparent)]
+    Pinned(#[from] PinnedLinkError),
+    /// Candidates ran out while an obstacle vertex still had a free angle above 180°
+    /// (a bug, or a map this rule cannot decompose).
+    #[error("obstacle {obstacle}, vertex {vertex}: no free link can split its free angle above 180°")]
+    Unresolved {
+        /// The obstacle's index.
+        obstacle: usize,
+        /// The vertex's index in it.
+        vertex: usize,
+    },
+}
+
+/// Checks pinned links against the obstacles: each end is an obstacle vertex (exactly) or
+/// on a wall, the link passes only through free space, and no two cross or overlap.
+///
+/// # Errors
+/// The first invalid link, in file order, and what is wrong with it.
+///
+/// # Complexity
+/// O(k log n) expected for k links among n obstacle vertices (BVH queries).
+pub fn validate_pinned_links(
+    bounds: &Bounds,
+    obstacles: &[Polygon],
+    pinned: &[PinnedLink],
+) -> Result<(), PinnedLinkError> {
+    build::FreeSpace::new(*bounds, obstacles).pin(pinned)
+}
+
+/// The MAKLINK decomposition of `map`'s free space: its free links and convex cells.
+///
+/// # Errors
+/// [`MaklinkError::Pinned`] if a pinned link is invalid (a [`Map`] from the map loader
+/// has had its pinned links checked already).
+///
+/// # Complexity
+/// About O(n log n) for n obstacle vertices on maps where each vertex finds a valid
+/// link among its nearest neighbours; O(n²) segment tests in the worst case.
+pub fn maklink(map: &Map) -> Result<Decomposition, MaklinkError> {
+    let obstacles: Vec<Polygon> = map.obstacles.iter().map(|o| o.polygon.clone()).collect();
+    decompose(&map.bounds, &obstacles, &map.pinned_links)
+}
+
+/// [`maklink`] on bare parts: bounds, obstacles (simple, counter-clockwise, disjoint,
+/// strictly inside the bounds) and pinned links.
+///
+/// # Errors
+/// As [`maklink`].
+pub fn decompose(
+    bounds: &Bounds,
+    obstacles: &[Polygon],
+    pinned: &[PinnedLink],
+) -> Result<Decomposition, MaklinkError> {
+    let mut space = build::FreeSpace::new(*bounds, obstacles);
+    space.pin(pinned)?;
+    let unresolved = space.complete();
+    if let Some(&g) = unresolved.first() {
+        let (obstacle, vertex) = locate_vertex(obstacles, g);
+        return Err(MaklinkError::Unresolved { obstacle, vertex });
+    }
+    let links = space.links;
+    let cells = cells::trace_cells(bounds, obstacles, &links);
+    Ok(Decomposition {
+        bounds: *bounds,
+        obstacles: obstacles.to_vec(),
+        links,
+        cells,
+    })
+}
+
+fn locate_vertex(obstacles: &[Polygon], mut g: usize) -> (usize, usize) {
+    for (o, poly) in obstacles.iter().enumerate() {
+        if g < poly.len() {
+            return (o, g);
+        }
+        g -= poly.len();
+    }
+    (obstacles.len(), g)
+}
