@@ -13,13 +13,15 @@
 //! values or typed errors back.
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used, clippy::panic))]
 
+pub mod generate;
+pub mod grow;
 pub mod maklink;
 pub mod map;
 pub mod polygon;
 pub mod predicates;
 
 pub use maklink::{Cell, Decomposition, Link, LinkEnd, LinkKind, Wall};
-pub use map::{Map, Obstacle, PinnedLink};
+pub use map::{LoadedMap, Map, MapError, MapErrorKind, MapOptions, MapSpec, Note, NoteKind, Obstacle, PinnedLink};
 pub use polygon::{Bounds, Polygon};
 
 /// A point in the plane, in map units (the paper's metres).

@@ -1,0 +1,321 @@
+//! Obstacle growing: the Minkowski sum of an obstacle with the robot's disk, as a
+//! polygon that contains it.
+//!
+//! For a simple polygon `P` and the disk `D` of radius `r`,
+//!
+//! ```text
+//! P ⊕ D = P ∪ (outward rectangle of width r on every edge) ∪ (disk sector at every convex vertex)
+//! ```
+//!
+//! (a point outside `P` within `r` of it has its nearest point of `P` either inside an
+//! edge, and then lies in that edge's rectangle, or at a vertex, which must be convex,
+//! and then lies in the sector between the two edge normals there). Each sector is
+//! replaced by a *circumscribed* fan: its arc by a polyline of `m` segments tangent to
+//! the circle, with `m ≤ arc_segments`; the polyline's vertices lie at distance
+//! `r / cos(θ / 2m)` from the vertex, where `θ < π` is the turn at the vertex, so the
+//! grown polygon stays within `r / cos(π / (2 · arc_segments))` of the obstacle
+//! (the *overshoot bound*, [`GrowOptions::max_distance`]).
+//!
+//! * A convex obstacle gets its offset polygon directly (the convex hull of the fans'
+//!   outer vertices), with no boolean operation.
+//! * A concave one gets the union of the pieces above through `i_overlay`. That library
+//!   snaps to a fixed-point grid, so the pieces are grown by `r` plus four grid steps
+//!   (a few 10⁻⁹ of the obstacle's size) and containment still holds; such an
+//!   obstacle's grown vertices are grid points.
+//!
+//! Both ways also add a rounding margin of about 10⁻¹² of the coordinates' size to `r`,
+//! which covers the `f64` rounding of the construction. The result contains the exact
+//! `P ⊕ D`.
+
+use crate::map::overlay::{self, UnionError};
+use crate::map::ring::clean_ring;
+use crate::predicates::{Orientation, orient};
+use crate::{Point, Polygon, Vector};
+
+/// How obstacles are grown.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct GrowOptions {
+    /// The most segments that replace the arc at one convex corner. A corner turning by
+    /// `θ` gets `ceil(arc_segments · θ / π)` of them (at least one), so at most
+    /// `arc_segments` new vertices replace each vertex. Values below 2 count as 2.
+    /// Default 4.
+    pub arc_segments: usize,
+}
+
+impl Default for GrowOptions {
+    fn default() -> Self {
+        GrowOptions { arc_segments: 4 }
+    }
+}
+
+impl GrowOptions {
+    /// The effective number of arc segments (at least 2).
+    pub fn segments(&self) -> usize {
+        self.arc_segments.max(2)
+    }
+
+    /// The largest distance from the obstacle to a point of its grown polygon, for
+    /// radius `r`: `r / cos(π / (2 · segments))`, plus the small margins described in
+    /// the [module docs](self) (covered here by a relative `1e-9` and `1e-9` of
+    /// `scale`, the obstacle's coordinate magnitude).
+    pub fn max_distance(&self, r: f64, scale: f64) -> f64 {
+        let half = std::f64::consts::PI / (2.0 * self.segments() as f64);
+        r / half.cos() * (1.0 + 1e-9) + 1e-9 * scale.abs()
+    }
+}
+
+/// Why growing failed: the boolean library gave back something unusable. Rare; the
+/// map loader reports it with the obstacle's index.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("growing failed: {reason}")]
+pub struct GrowError {
+    /// What went wrong.
+    pub reason: String,
+}
+
+impl From<UnionError> for GrowError {
+    fn from(e: UnionError) -> Self {
+        GrowError {
+            reason: e.to_string(),
+        }
+    }
+}
+
+/// A grown obstacle.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Grown {
+    /// The grown polygon: simple, counter-clockwise, without repeated or collinear
+    /// consecutive vertices.
+    pub polygon: Polygon,
+    /// Free space that the grown obstacle encloses (a pocket narrower than `2r`
+    /// closed up); it is part of [`Grown::polygon`], which has no holes.
+    pub filled_holes: Vec<Polygon>,
+}
+
+/// Grows a simple counter-clockwise polygon without repeated or collinear consecutive
+/// vertices (as the map loader hands them over) by `r ≥ 0`. `r = 0` (or a negative or
+/// non-finite `r`) returns the polygon unchanged.
+pub fn grow(polygon: &Polygon, r: f64, options: &GrowOptions) -> Result<Grown, GrowError> {
+    let v = polygon.vertices();
+    if r.is_nan() || r <= 0.0 || !r.is_finite() || v.len() < 3 {
+        return Ok(Grown {
+            polygon: polygon.clone(),
+            filled_holes: Vec::new(),
+        });
+    }
+    let scale = v
+        .iter()
+        .fold(0.0f64, |m, p| m.max(p.x.abs()).max(p.y.abs()));
+    let r_round = r * (1.0 + 1e-12) + 1e-12 * (scale + r);
+    if polygon.is_convex() {
+        return Ok(Grown {
+            polygon: grow_convex(v, r_round, options.segments()),
+            filled_holes: Vec::new(),
+        });
+    }
+    // Concave: union of the pieces, with a margin for the boolean library's grid.
+    let b = polygon.bounds();
+    let reach = 2.0 * r + 1.0;
+    let region = crate::Bounds {
+        min: Point::new(b.min.x - reach, b.min.y - reach),
+        max: Point::new(b.max.x + reach, b.max.y + reach),
+    };
+    let r_eff = r_round + overlay::snap_margin(&region) * 2.0;
+    let pieces = pieces(v, r_eff, options.segments());
+    let u = overlay::union(&pieces, None)?;
+    let filled_holes = u.holes.into_iter().map(Polygon::new).collect();
+    Ok(Grown {
+        polygon: Polygon::new(u.outer),
+        filled_holes,
+    })
+}
+
+/// The outward unit normal of the edge `a -> b` of a counter-clockwise ring.
+fn normal(a: Point, b: Point) -> Vector {
+    let d = b - a;
+    let len = d.norm();
+    Vector::new(d.y / len, -d.x / len)
+}
+
+/// The fan vertices at convex vertex `v` between normals `n0` (of the edge into `v`)
+/// and `n1` (of the edge out of it): the corners of the circumscribed polyline.
+fn fan(v: Point, n0: Vector, n1: Vector, r: f64, segments: usize, out: &mut Vec<Point>) {
+    let a0 = n0.y.atan2(n0.x);
+    let mut theta = n1.y.atan2(n1.x) - a0;
+    if theta < 0.0 {
+        theta += std::f64::consts::TAU;
+    }
+    // A convex vertex turns by less than π; guard against rounding.
+    let theta = theta.clamp(0.0, std::f64::consts::PI);
+    let m = ((segments as f64 * theta / std::f64::consts::PI).ceil() as usize).clamp(1, segments);
+    let step = theta / m as f64;
+    let reach = r / (step / 2.0).cos();
+    for k in 0..m {
+        let a = a0 + (k as f64 + 0.5) * step;
+        out.push(v + Vector::new(a.cos(), a.sin()) * reach);
+    }
+}
+
+/// The offset polygon of a strictly convex counter-clockwise ring: the convex hull of
+/// the fans' vertices at every vertex.
+fn grow_convex(v: &[Point], r: f64, segments: usize) -> Polygon {
+    let n = v.len();
+    let mut pts = Vec::with_capacity(n * 2);
+    for i in 0..n {
+        let prev = v[(i + n - 1) % n];
+        let next = v[(i + 1) % n];
+        fan(
+            v[i],
+            normal(prev, v[i]),
+            normal(v[i], next),
+            r,
+            segments,
+            &mut pts,
+        );
+    }
+    Polygon::new(convex_hull(pts))
+}
+
+/// Exact convex hull (Andrew's monotone chain), counter-clockwise, without collinear
+/// vertices.
+pub(crate) fn convex_hull(mut pts: Vec<Point>) -> Vec<Point> {
+    pts.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+    pts.dedup();
+    if pts.len() < 3 {
+        return pts;
+    }
+    let mut hull: Vec<Point> = Vec::with_capacity(pts.len() + 1);
+    for pass in 0..2 {
+        let start = hull.len();
+        let iter: Box<dyn Iterator<Item = &Point>> = if pass == 0 {
+            Box::new(pts.iter())
+        } else {
+            Box::new(pts.iter().rev())
+        };
+        for &p in iter {
+            while hull.len() >= start + 2
+                && orient(hull[hull.len() - 2], hull[hull.len() - 1], p) != Orientation::Left
+            {
+                hull.pop();
+            }
+            hull.push(p);
+        }
+        hull.pop();
+    }
+    hull
+}
+
+/// The pieces whose union is the grown concave polygon: the polygon, the outward edge
+/// rectangles and the fans at convex vertices, each counter-clockwise.
+fn pieces(v: &[Point], r: f64, segments: usize) -> Vec<Vec<Point>> {
+    let n = v.len();
+    let normals: Vec<Vector> = (0..n).map(|i| normal(v[i], v[(i + 1) % n])).collect();
+    let mut out = Vec::with_capacity(2 * n + 1);
+    out.push(v.to_vec());
+    for i in 0..n {
+        let a = v[i];
+        let b = v[(i + 1) % n];
+        let o = normals[i] * r;
+        // Counter-clockwise: the outward normal points to the right of a -> b.
+        out.push(vec![a, a + o, b + o, b]);
+    }
+    for i in 0..n {
+        let prev = v[(i + n - 1) % n];
+        let next = v[(i + 1) % n];
+        if orient(prev, v[i], next) != Orientation::Left {
+            continue;
+        }
+        let n0 = normals[(i + n - 1) % n];
+        let n1 = normals[i];
+        let mut ring = vec![v[i], v[i] + n0 * r];
+        fan(v[i], n0, n1, r, segments, &mut ring);
+        ring.push(v[i] + n1 * r);
+        // The fan is convex; drop points that rounding put on a line.
+        let cleaned = clean_ring(&ring);
+        let ring: Vec<Point> = cleaned.kept.iter().map(|&k| ring[k]).collect();
+        if ring.len() >= 3 {
+            out.push(ring);
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::polygon::Location;
+
+    fn p(x: f64, y: f64) -> Point {
+        Point::new(x, y)
+    }
+
+    #[test]
+    fn zero_radius_is_identity() {
+        let sq = Polygon::new(vec![p(0.0, 0.0), p(1.0, 0.0), p(1.0, 1.0), p(0.0, 1.0)]);
+        let g = grow(&sq, 0.0, &GrowOptions::default()).unwrap();
+        assert_eq!(g.polygon, sq);
+    }
+
+    #[test]
+    fn square_grows_with_rounded_corners() {
+        let sq = Polygon::new(vec![p(0.0, 0.0), p(2.0, 0.0), p(2.0, 2.0), p(0.0, 2.0)]);
+        let g = grow(&sq, 1.0, &GrowOptions { arc_segments: 4 }).unwrap();
+        // Each right-angle corner gets ceil(4 · 1/2) = 2 vertices.
+        assert_eq!(g.polygon.len(), 8);
+        assert!(g.polygon.is_convex());
+        let exact = 4.0 + 4.0 * 2.0 + std::f64::consts::PI;
+        assert!(g.polygon.area() > exact);
+        assert!(g.polygon.area() < exact * 1.05);
+        assert_eq!(g.polygon.locate(p(-1.0, 1.0)), Location::Inside);
+        assert_eq!(g.polygon.locate(p(1.0, 3.0)), Location::Inside);
+    }
+
+    #[test]
+    fn l_shape_grows() {
+        let l = Polygon::new(vec![
+            p(0.0, 0.0),
+            p(4.0, 0.0),
+            p(4.0, 1.0),
+            p(1.0, 1.0),
+            p(1.0, 4.0),
+            p(0.0, 4.0),
+        ]);
+        let g = grow(&l, 0.5, &GrowOptions::default()).unwrap();
+        assert!(!g.polygon.is_convex());
+        assert!(g.filled_holes.is_empty());
+        assert_eq!(g.polygon.locate(p(1.55, 1.55)), Location::Outside);
+        assert_eq!(g.polygon.locate(p(1.45, 2.0)), Location::Inside);
+        assert_eq!(g.polygon.locate(p(4.49, 0.5)), Location::Inside);
+    }
+
+    #[test]
+    fn narrow_u_closes_into_a_hole() {
+        // A U whose slot (width 0.5) closes when grown by 0.3; the slot's bottom part
+        // is enclosed only if the opening closes: here the opening closes too.
+        let u = Polygon::new(vec![
+            p(0.0, 0.0),
+            p(3.0, 0.0),
+            p(3.0, 3.0),
+            p(1.75, 3.0),
+            p(1.75, 1.0),
+            p(1.25, 1.0),
+            p(1.25, 3.0),
+            p(0.0, 3.0),
+        ]);
+        let g = grow(&u, 0.3, &GrowOptions::default()).unwrap();
+        assert_eq!(g.polygon.locate(p(1.5, 2.0)), Location::Inside);
+    }
+
+    #[test]
+    fn hull_drops_collinear() {
+        let h = convex_hull(vec![
+            p(0.0, 0.0),
+            p(1.0, 0.0),
+            p(2.0, 0.0),
+            p(2.0, 2.0),
+            p(0.0, 2.0),
+            p(1.0, 1.0),
+        ]);
+        assert_eq!(h.len(), 4);
+    }
+}

@@ -1,0 +1,374 @@
+//! The validation pipeline: from a [`MapSpec`] to a [`Map`] or a [`MapError`].
+
+use super::merge::{self, Piece};
+use super::parse::Lines;
+use super::ring::{clean_ring, find_self_intersection};
+use super::{
+    Endpoint, LoadedMap, MAX_COORDINATE, Map, MapError, MapErrorKind, MapOptions, MapSpec, Note,
+    NoteKind, Obstacle, Place,
+};
+use crate::grow::grow;
+use crate::maklink::{PinnedLinkProblem, validate_pinned_links};
+use crate::polygon::Location;
+use crate::{Bounds, Point, Polygon};
+
+struct Ctx<'a> {
+    source: &'a str,
+}
+
+impl Ctx<'_> {
+    fn err(&self, line: Option<usize>, kind: MapErrorKind) -> MapError {
+        MapError {
+            file: self.source.to_string(),
+            line,
+            kind,
+        }
+    }
+
+    fn note(&self, line: Option<usize>, kind: NoteKind) -> Note {
+        Note {
+            file: self.source.to_string(),
+            line,
+            kind,
+        }
+    }
+
+    fn number(&self, place: Place, line: Option<usize>, value: f64) -> Result<(), MapError> {
+        if !value.is_finite() {
+            Err(self.err(line, MapErrorKind::NotFinite { place, value }))
+        } else if value.abs() > MAX_COORDINATE {
+            Err(self.err(line, MapErrorKind::TooLarge { place, value }))
+        } else {
+            Ok(())
+        }
+    }
+
+    fn point(&self, place: Place, line: Option<usize>, p: Point) -> Result<(), MapError> {
+        self.number(place, line, p.x)?;
+        self.number(place, line, p.y)
+    }
+}
+
+/// Where a point lies with respect to the bounds: `Ok` strictly inside, else whether it
+/// is on a wall (`true`) or outside (`false`).
+fn inside_bounds(b: &Bounds, p: Point) -> Result<(), bool> {
+    if b.contains_strictly(p) {
+        Ok(())
+    } else {
+        Err(b.contains(p))
+    }
+}
+
+fn wall_error(
+    obstacle: usize,
+    sources: &[usize],
+    vertex: Option<usize>,
+    at: Point,
+    grown: bool,
+    on_wall: bool,
+) -> MapErrorKind {
+    let sources = sources.to_vec();
+    if on_wall {
+        MapErrorKind::ObstacleTouchesWall {
+            obstacle,
+            sources,
+            vertex,
+            at,
+            grown,
+        }
+    } else {
+        MapErrorKind::ObstacleOutside {
+            obstacle,
+            sources,
+            vertex,
+            at,
+            grown,
+        }
+    }
+}
+
+/// Validates a spec; see the module docs of [`crate::map`] for the order of checks.
+pub(crate) fn validate(
+    spec: &MapSpec,
+    lines: &Lines,
+    source: &str,
+    options: &MapOptions,
+) -> Result<LoadedMap, MapError> {
+    let cx = Ctx { source };
+    let mut notes = Vec::new();
+
+    // Numbers.
+    cx.point(Place::Start, lines.start, spec.start)?;
+    cx.point(Place::Goal, lines.goal, spec.goal)?;
+    cx.number(Place::RobotRadius, lines.radius, spec.robot_radius)?;
+    cx.point(Place::BoundsMin, lines.bounds_min, spec.bounds.min)?;
+    cx.point(Place::BoundsMax, lines.bounds_max, spec.bounds.max)?;
+    for (o, vs) in spec.obstacles.iter().enumerate() {
+        for (v, &p) in vs.iter().enumerate() {
+            cx.point(
+                Place::Vertex {
+                    obstacle: o,
+                    vertex: v,
+                },
+                lines.vertex(o, v),
+                p,
+            )?;
+        }
+    }
+    for (l, link) in spec.pinned_links.iter().enumerate() {
+        cx.point(
+            Place::PinnedLinkEnd { link: l, end: 0 },
+            lines.pinned_end(l, 0),
+            link.from,
+        )?;
+        cx.point(
+            Place::PinnedLinkEnd { link: l, end: 1 },
+            lines.pinned_end(l, 1),
+            link.to,
+        )?;
+    }
+
+    // Bounds and radius.
+    let b = spec.bounds;
+    if b.max.x < b.min.x || b.max.y < b.min.y {
+        return Err(cx.err(
+            lines.bounds_max,
+            MapErrorKind::InvertedBounds {
+                min: b.min,
+                max: b.max,
+            },
+        ));
+    }
+    if b.max.x == b.min.x || b.max.y == b.min.y {
+        return Err(cx.err(
+            lines.bounds_max,
+            MapErrorKind::EmptyBounds {
+                min: b.min,
+                max: b.max,
+            },
+        ));
+    }
+    let r = spec.robot_radius;
+    if r < 0.0 {
+        return Err(cx.err(lines.radius, MapErrorKind::NegativeRadius { radius: r }));
+    }
+
+    // Obstacles one by one: clean-up, shape, bounds.
+    let mut polygons: Vec<Polygon> = Vec::with_capacity(spec.obstacles.len());
+    for (o, vs) in spec.obstacles.iter().enumerate() {
+        let cleaned = clean_ring(vs);
+        if let Some(&first) = cleaned.repeated.first() {
+            notes.push(cx.note(
+                lines.vertex(o, first),
+                NoteKind::RepeatedVertices {
+                    obstacle: o,
+                    vertices: cleaned.repeated.clone(),
+                },
+            ));
+        }
+        if cleaned.kept.len() < 3 {
+            return Err(cx.err(
+                lines.obstacle(o),
+                MapErrorKind::TooFewVertices {
+                    obstacle: o,
+                    given: vs.len(),
+                    remaining: cleaned.kept.len(),
+                },
+            ));
+        }
+        if let Some(&first) = cleaned.collinear.first() {
+            notes.push(cx.note(
+                lines.vertex(o, first),
+                NoteKind::CollinearVertices {
+                    obstacle: o,
+                    vertices: cleaned.collinear.clone(),
+                },
+            ));
+        }
+        let kept = cleaned.kept;
+        let ring: Vec<Point> = kept.iter().map(|&i| vs[i]).collect();
+        if let Some((i, j)) = find_self_intersection(&ring) {
+            let n = kept.len();
+            return Err(cx.err(
+                lines.vertex(o, kept[i]),
+                MapErrorKind::SelfIntersecting {
+                    obstacle: o,
+                    first: (kept[i], kept[(i + 1) % n]),
+                    second: (kept[j], kept[(j + 1) % n]),
+                },
+            ));
+        }
+        for &k in &kept {
+            if let Err(on_wall) = inside_bounds(&b, vs[k]) {
+                return Err(cx.err(
+                    lines.vertex(o, k),
+                    wall_error(o, &[o], Some(k), vs[k], false, on_wall),
+                ));
+            }
+        }
+        polygons.push(Polygon::new(ring));
+    }
+
+    // Growing.
+    let mut pieces: Vec<Piece> = Vec::with_capacity(polygons.len());
+    for (o, poly) in polygons.iter().enumerate() {
+        let grown = grow(poly, r, &options.grow).map_err(|e| {
+            cx.err(
+                lines.obstacle(o),
+                MapErrorKind::GrowFailed {
+                    obstacle: o,
+                    reason: e.reason,
+                },
+            )
+        })?;
+        if r > 0.0 {
+            for &p in grown.polygon.vertices() {
+                if let Err(on_wall) = inside_bounds(&b, p) {
+                    return Err(cx.err(
+                        lines.obstacle(o),
+                        wall_error(o, &[o], None, p, true, on_wall),
+                    ));
+                }
+            }
+        }
+        pieces.push(Piece {
+            polygon: grown.polygon,
+            sources: vec![o],
+            holes: grown.filled_holes,
+        });
+    }
+
+    // Merging.
+    let merged = merge::merge(pieces).map_err(|(sources, reason)| {
+        let line = sources.first().and_then(|&o| lines.obstacle(o));
+        cx.err(line, MapErrorKind::MergeFailed { sources, reason })
+    })?;
+    for piece in &merged {
+        let first = piece.sources.first().copied().unwrap_or(0);
+        if piece.sources.len() > 1 {
+            let originals: Vec<&Polygon> = piece
+                .sources
+                .iter()
+                .filter_map(|&s| polygons.get(s))
+                .collect();
+            let after_growing = r > 0.0 && !merge::connected(&originals);
+            notes.push(cx.note(
+                lines.obstacle(first),
+                NoteKind::Merged {
+                    sources: piece.sources.clone(),
+                    after_growing,
+                },
+            ));
+            for &p in piece.polygon.vertices() {
+                if let Err(on_wall) = inside_bounds(&b, p) {
+                    return Err(cx.err(
+                        lines.obstacle(first),
+                        wall_error(first, &piece.sources, None, p, true, on_wall),
+                    ));
+                }
+            }
+        }
+        if !piece.holes.is_empty() {
+            notes.push(cx.note(
+                lines.obstacle(first),
+                NoteKind::HolesFilled {
+                    sources: piece.sources.clone(),
+                    holes: piece.holes.len(),
+                    area: piece.holes.iter().map(Polygon::area).sum(),
+                },
+            ));
+        }
+    }
+
+    // Start and goal.
+    for (which, at, line) in [
+        (Endpoint::Start, spec.start, lines.start),
+        (Endpoint::Goal, spec.goal, lines.goal),
+    ] {
+        if !b.contains(at) {
+            return Err(cx.err(line, MapErrorKind::PointOutside { point: which, at }));
+        }
+        for piece in &merged {
+            let pb = piece.polygon.bounds();
+            if !pb.contains(at) {
+                continue;
+            }
+            let obstacle = piece.sources.first().copied().unwrap_or(0);
+            let in_hole = piece
+                .holes
+                .iter()
+                .any(|h| h.bounds().contains(at) && h.locate(at) == Location::Inside);
+            if in_hole {
+                return Err(cx.err(
+                    line,
+                    MapErrorKind::PointInHole {
+                        point: which,
+                        at,
+                        obstacle,
+                        sources: piece.sources.clone(),
+                    },
+                ));
+            }
+            match piece.polygon.locate(at) {
+                Location::Outside => {}
+                loc => {
+                    return Err(cx.err(
+                        line,
+                        MapErrorKind::PointInObstacle {
+                            point: which,
+                            at,
+                            obstacle,
+                            sources: piece.sources.clone(),
+                            on_boundary: loc == Location::Boundary,
+                        },
+                    ));
+                }
+            }
+        }
+    }
+
+    let obstacles: Vec<Obstacle> = merged
+        .into_iter()
+        .map(|p| Obstacle {
+            polygon: p.polygon,
+            sources: p.sources,
+        })
+        .collect();
+
+    // Pinned links, last.
+    let final_polygons: Vec<Polygon> = obstacles.iter().map(|o| o.polygon.clone()).collect();
+    if let Err(e) = validate_pinned_links(&b, &final_polygons, &spec.pinned_links) {
+        let line = match e.problem {
+            PinnedLinkProblem::LooseEnd { end } => lines.pinned_end(e.index, end),
+            _ => lines.pinned(e.index),
+        };
+        let cut_sources = match e.problem {
+            PinnedLinkProblem::CutsObstacle { obstacle } => obstacles
+                .get(obstacle)
+                .map(|o| o.sources.clone())
+                .unwrap_or_default(),
+            _ => Vec::new(),
+        };
+        return Err(cx.err(
+            line,
+            MapErrorKind::PinnedLink {
+                link: e.index,
+                problem: e.problem,
+                cut_sources,
+            },
+        ));
+    }
+
+    Ok(LoadedMap {
+        map: Map {
+            name: spec.name.clone(),
+            start: spec.start,
+            goal: spec.goal,
+            bounds: b,
+            robot_radius: r,
+            obstacles,
+            pinned_links: spec.pinned_links.clone(),
+        },
+        notes,
+    })
+}
