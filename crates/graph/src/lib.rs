@@ -1,5 +1,27 @@
 //! Network graph over MAKLINK free links, Dijkstra corridors, and exact shortest paths.
 //!
-//! Filled by the planning issue: the network graph of link midpoints with start and
-//! goal, Dijkstra's sub-optimal path and its corridor, the exact corridor optimum and
-//! the global optimum.
+//! - [`network`]: the paper's network graph (a node per free-link midpoint, plus start
+//!   and goal) and its Dijkstra path, the sub-optimal path whose links make the
+//!   optimizers' [`Corridor`].
+//! - [`exact`]: the exact optimum of a corridor (the funnel algorithm), the yardstick
+//!   for every optimizer.
+//! - [`global`]: the shortest collision-free path over all corridors (A* over the
+//!   reduced visibility graph, visibility found by expanding view cones through the
+//!   convex cells), with the corridor of links it crosses.
+//!
+//! Nothing here prints or touches files; every failure is a typed error.
+#![cfg_attr(
+    not(test),
+    warn(clippy::unwrap_used, clippy::expect_used, clippy::panic)
+)]
+
+pub mod corridor;
+pub mod error;
+pub mod exact;
+mod mesh;
+pub mod network;
+
+pub use corridor::Corridor;
+pub use error::{CorridorError, PlanError};
+pub use exact::{CorridorOptimum, exact_corridor};
+pub use network::{NetworkGraph, NetworkNode, NetworkPath, dijkstra_path, network_shortest_path};

@@ -1,1 +1,3 @@
 //! Integration tests of rcpso-graph (one test binary for the crate).
+
+mod paper;

@@ -1,0 +1,179 @@
+//! Corridors: the optimizers' problem, an ordered list of oriented links between a start
+//! and a goal, with one parameter `p_i` in `[0, 1]` per link.
+
+use rcpso_geometry::Point;
+use serde::{Deserialize, Serialize};
+
+use crate::error::CorridorError;
+
+/// An ordered, oriented sequence of free links from `start` to `goal`.
+///
+/// The path at parameter vector `p` is `start, ph_1, ..., ph_k, goal` with
+/// `ph_i = from_i + (to_i - from_i) * p_i` (the paper's equation 3), and its length is
+/// the sum of the straight pieces (equation 4).
+///
+/// Corridors produced by this crate are *sleeves*: every two consecutive links (and the
+/// start with the first link, the last link with the goal) bound a common convex free
+/// cell, so every such path is collision-free for `p` in `[0, 1]^k`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Corridor {
+    /// Where the path starts.
+    pub start: Point,
+    /// Where the path ends.
+    pub goal: Point,
+    /// The links in path order, as `(from, to)`: p = 0 at `from`, p = 1 at `to`.
+    pub links: Vec<(Point, Point)>,
+}
+
+impl Corridor {
+    /// A corridor from its parts.
+    pub fn new(start: Point, goal: Point, links: Vec<(Point, Point)>) -> Self {
+        Corridor { start, goal, links }
+    }
+
+    /// The number of links, which is the dimension of the parameter vector.
+    pub fn dimension(&self) -> usize {
+        self.links.len()
+    }
+
+    /// Whether every coordinate is finite.
+    pub fn is_finite(&self) -> bool {
+        let finite = |p: &Point| p.x.is_finite() && p.y.is_finite();
+        finite(&self.start)
+            && finite(&self.goal)
+            && self.links.iter().all(|(a, b)| finite(a) && finite(b))
+    }
+
+    /// The point on link `i` at parameter `p`, or `None` if there is no link `i`.
+    pub fn point_on_link(&self, i: usize, p: f64) -> Option<Point> {
+        self.links.get(i).map(|&(a, b)| a + (b - a) * p)
+    }
+
+    /// The path `start, ph_1, ..., ph_k, goal` at parameter vector `p`.
+    ///
+    /// Values outside `[0, 1]` extrapolate along the link's line (such points are not
+    /// guaranteed to be collision-free).
+    ///
+    /// # Errors
+    /// [`CorridorError::Dimension`] if `p` does not have one entry per link.
+    ///
+    /// # Complexity
+    /// O(k) time, one allocation of k + 2 points.
+    pub fn points_at(&self, p: &[f64]) -> Result<Vec<Point>, CorridorError> {
+        self.check(p)?;
+        let mut points = Vec::with_capacity(self.links.len() + 2);
+        points.push(self.start);
+        points.extend(
+            self.links
+                .iter()
+                .zip(p)
+                .map(|(&(a, b), &t)| a + (b - a) * t),
+        );
+        points.push(self.goal);
+        Ok(points)
+    }
+
+    /// The length of the path at parameter vector `p` (the paper's `L(P)`).
+    ///
+    /// This is the optimizers' objective: it allocates nothing.
+    ///
+    /// # Errors
+    /// [`CorridorError::Dimension`] if `p` does not have one entry per link.
+    ///
+    /// # Complexity
+    /// O(k) time, no allocation.
+    pub fn length_at(&self, p: &[f64]) -> Result<f64, CorridorError> {
+        self.check(p)?;
+        let (mut px, mut py) = (self.start.x, self.start.y);
+        let mut total = 0.0;
+        for (&(a, b), &t) in self.links.iter().zip(p) {
+            let qx = a.x + (b.x - a.x) * t;
+            let qy = a.y + (b.y - a.y) * t;
+            let (dx, dy) = (qx - px, qy - py);
+            total += (dx * dx + dy * dy).sqrt();
+            px = qx;
+            py = qy;
+        }
+        let (dx, dy) = (self.goal.x - px, self.goal.y - py);
+        Ok(total + (dx * dx + dy * dy).sqrt())
+    }
+
+    /// The length through the links' midpoints (all `p_i = 0.5`): the network graph's
+    /// path length when the corridor comes from Dijkstra.
+    ///
+    /// # Complexity
+    /// O(k) time, no allocation.
+    pub fn midpoint_length(&self) -> f64 {
+        let mut prev = self.start;
+        let mut total = 0.0;
+        for &(a, b) in &self.links {
+            let m = nalgebra::center(&a, &b);
+            total += nalgebra::distance(&prev, &m);
+            prev = m;
+        }
+        total + nalgebra::distance(&prev, &self.goal)
+    }
+
+    fn check(&self, p: &[f64]) -> Result<(), CorridorError> {
+        if p.len() == self.links.len() {
+            Ok(())
+        } else {
+            Err(CorridorError::Dimension {
+                expected: self.links.len(),
+                got: p.len(),
+            })
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn pt(x: f64, y: f64) -> Point {
+        Point::new(x, y)
+    }
+
+    fn simple() -> Corridor {
+        Corridor::new(
+            pt(0.0, 0.0),
+            pt(4.0, 0.0),
+            vec![(pt(1.0, -1.0), pt(1.0, 1.0)), (pt(3.0, 1.0), pt(3.0, -1.0))],
+        )
+    }
+
+    #[test]
+    fn length_and_points_agree() {
+        let c = simple();
+        let p = [0.5, 0.5];
+        assert_eq!(c.length_at(&p), Ok(4.0));
+        assert_eq!(c.midpoint_length(), 4.0);
+        let pts = c.points_at(&[1.0, 0.0]).unwrap();
+        assert_eq!(
+            pts,
+            vec![pt(0.0, 0.0), pt(1.0, 1.0), pt(3.0, 1.0), pt(4.0, 0.0)]
+        );
+        let expected = 2.0 * 2f64.sqrt() + 2.0;
+        assert!((c.length_at(&[1.0, 0.0]).unwrap() - expected).abs() < 1e-12);
+    }
+
+    #[test]
+    fn wrong_dimension_is_an_error() {
+        let c = simple();
+        assert_eq!(
+            c.length_at(&[0.5]),
+            Err(CorridorError::Dimension {
+                expected: 2,
+                got: 1
+            })
+        );
+        assert!(c.points_at(&[0.5, 0.5, 0.5]).is_err());
+    }
+
+    #[test]
+    fn empty_corridor_is_straight() {
+        let c = Corridor::new(pt(0.0, 0.0), pt(3.0, 4.0), vec![]);
+        assert_eq!(c.length_at(&[]), Ok(5.0));
+        assert_eq!(c.dimension(), 0);
+    }
+}

@@ -1,0 +1,151 @@
+//! The decomposition seen as a navigation mesh: which cell lies across each cell edge,
+//! which cells meet at each obstacle vertex, and which cells hold a point.
+
+use std::collections::HashMap;
+
+use rcpso_geometry::predicates::{Orientation, on_segment, orient};
+use rcpso_geometry::{Decomposition, Point};
+
+use crate::error::PlanError;
+
+/// Across a cell edge: the link it lies on and the cell on the other side.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Across {
+    pub link: usize,
+    pub cell: usize,
+}
+
+/// Adjacency of a [`Decomposition`]'s cells.
+#[derive(Debug)]
+pub(crate) struct Mesh<'a> {
+    pub dec: &'a Decomposition,
+    /// Per cell, per polygon edge `v_j -> v_{j+1}`: the link and cell across, if a link.
+    pub across: Vec<Vec<Option<Across>>>,
+    /// Per cell, per polygon vertex: its flat obstacle-vertex id, if an obstacle vertex.
+    pub vertex_id: Vec<Vec<Option<usize>>>,
+    /// Per flat obstacle-vertex id: the cells having it as a polygon vertex.
+    pub vertex_cells: Vec<Vec<usize>>,
+    /// Per flat obstacle-vertex id: `(obstacle, vertex index)`.
+    pub vertices: Vec<(usize, usize)>,
+    /// Per obstacle: the flat id of its vertex 0.
+    pub offsets: Vec<usize>,
+}
+
+fn key(p: Point) -> (u64, u64) {
+    // +0.0 and -0.0 are the same point.
+    ((p.x + 0.0).to_bits(), (p.y + 0.0).to_bits())
+}
+
+impl<'a> Mesh<'a> {
+    /// # Complexity
+    /// O(sum over cells of edges x links of the cell), linear in practice.
+    pub fn new(dec: &'a Decomposition) -> Result<Self, PlanError> {
+        let n_links = dec.links.len();
+        let mut link_cells: Vec<Vec<usize>> = vec![Vec::new(); n_links];
+        for (c, cell) in dec.cells.iter().enumerate() {
+            for &l in &cell.links {
+                let Some(slot) = link_cells.get_mut(l) else {
+                    return Err(PlanError::InvalidDecomposition(format!(
+                        "cell {c} lists link {l}, there are {n_links} links"
+                    )));
+                };
+                if !slot.contains(&c) {
+                    slot.push(c);
+                }
+            }
+        }
+        if let Some(l) = link_cells.iter().position(|cs| cs.len() > 2) {
+            return Err(PlanError::InvalidDecomposition(format!(
+                "link {l} bounds {} cells",
+                link_cells[l].len()
+            )));
+        }
+        let mut offsets = Vec::with_capacity(dec.obstacles.len());
+        let mut vertices = Vec::new();
+        let mut ids: HashMap<(u64, u64), usize> = HashMap::new();
+        for (o, poly) in dec.obstacles.iter().enumerate() {
+            offsets.push(vertices.len());
+            for (i, &v) in poly.vertices().iter().enumerate() {
+                ids.entry(key(v)).or_insert(vertices.len());
+                vertices.push((o, i));
+            }
+        }
+        let mut vertex_cells = vec![Vec::new(); vertices.len()];
+        let mut across = Vec::with_capacity(dec.cells.len());
+        let mut vertex_id = Vec::with_capacity(dec.cells.len());
+        for (c, cell) in dec.cells.iter().enumerate() {
+            let vs = cell.polygon.vertices();
+            let n = vs.len();
+            let mut acr = Vec::with_capacity(n);
+            for j in 0..n {
+                let (a, b) = (vs[j], vs[(j + 1) % n]);
+                let found = cell.links.iter().copied().find(|&l| {
+                    let link = &dec.links[l];
+                    (link.from == a && link.to == b)
+                        || (link.from == b && link.to == a)
+                        || (on_segment(link.from, link.to, a) && on_segment(link.from, link.to, b))
+                });
+                acr.push(found.and_then(|l| {
+                    link_cells[l]
+                        .iter()
+                        .copied()
+                        .find(|&o| o != c)
+                        .map(|o| Across { link: l, cell: o })
+                }));
+            }
+            across.push(acr);
+            let vid: Vec<Option<usize>> = vs.iter().map(|&v| ids.get(&key(v)).copied()).collect();
+            for id in vid.iter().flatten() {
+                if !vertex_cells[*id].contains(&c) {
+                    vertex_cells[*id].push(c);
+                }
+            }
+            vertex_id.push(vid);
+        }
+        Ok(Mesh {
+            dec,
+            across,
+            vertex_id,
+            vertex_cells,
+            vertices,
+            offsets,
+        })
+    }
+
+    /// The position of flat obstacle vertex `id`.
+    pub fn vertex(&self, id: usize) -> Point {
+        let (o, i) = self.vertices[id];
+        self.dec.obstacles[o].vertices()[i]
+    }
+
+    /// The previous and next vertex of flat obstacle vertex `id` on its obstacle.
+    pub fn neighbours(&self, id: usize) -> (Point, Point) {
+        let (o, i) = self.vertices[id];
+        let vs = self.dec.obstacles[o].vertices();
+        let n = vs.len();
+        (vs[(i + n - 1) % n], vs[(i + 1) % n])
+    }
+
+    /// The cells whose closed polygon holds `p`.
+    ///
+    /// # Complexity
+    /// O(total cell vertices).
+    pub fn cells_containing(&self, p: Point) -> Vec<usize> {
+        self.dec
+            .cells
+            .iter()
+            .enumerate()
+            .filter(|(_, cell)| convex_contains(cell.polygon.vertices(), p))
+            .map(|(c, _)| c)
+            .collect()
+    }
+}
+
+/// Whether the closed convex counter-clockwise polygon `vs` holds `p` (exact).
+pub(crate) fn convex_contains(vs: &[Point], p: Point) -> bool {
+    let n = vs.len();
+    if n < 3 {
+        return false;
+    }
+    (0..n).all(|j| orient(vs[j], vs[(j + 1) % n], p) != Orientation::Right)
+}
