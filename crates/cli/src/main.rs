@@ -1,2 +1,73 @@
-//! The `rcpso` command line.
-fn main() {}
+//! `rcpso`: path planning among polygonal obstacles from the command line.
+//!
+//! Exit status: 0 when all went well, 2 for bad input (a map file that cannot be read or is
+//! invalid, bad arguments, no collision-free path), 1 for an internal error.
+#![allow(clippy::print_stdout, clippy::print_stderr)]
+
+mod cmd;
+mod output;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+/// Global path planning for mobile robots among polygonal obstacles (MAKLINK + RCPSO).
+#[derive(Parser)]
+#[command(name = "rcpso", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Validate a map file and print a summary.
+    Check(cmd::check::Args),
+    /// Build the MAKLINK decomposition of a map.
+    Maklink(cmd::maklink::Args),
+    /// Print a random valid map (TOML) on stdout.
+    Generate(cmd::generate::Args),
+}
+
+/// An error with the exit status it calls for.
+pub(crate) enum Failure {
+    /// The input is at fault (exit 2).
+    BadInput(anyhow::Error),
+    /// We are (exit 1).
+    Internal(anyhow::Error),
+}
+
+impl<E: Into<anyhow::Error>> From<E> for Failure {
+    fn from(e: E) -> Self {
+        Failure::Internal(e.into())
+    }
+}
+
+/// Marks an error as the input's fault.
+pub(crate) fn bad_input(e: impl Into<anyhow::Error>) -> Failure {
+    Failure::BadInput(e.into())
+}
+
+fn main() -> ExitCode {
+    std::panic::set_hook(Box::new(|info| {
+        eprintln!("rcpso: internal error: {info}");
+    }));
+    let cli = Cli::parse();
+    let result = std::panic::catch_unwind(|| match cli.command {
+        Command::Check(args) => cmd::check::run(args),
+        Command::Maklink(args) => cmd::maklink::run(args),
+        Command::Generate(args) => cmd::generate::run(args),
+    });
+    match result {
+        Ok(Ok(())) => ExitCode::SUCCESS,
+        Ok(Err(Failure::BadInput(e))) => {
+            eprintln!("rcpso: error: {e:#}");
+            ExitCode::from(2)
+        }
+        Ok(Err(Failure::Internal(e))) => {
+            eprintln!("rcpso: internal error: {e:#}");
+            ExitCode::from(1)
+        }
+        Err(_) => ExitCode::from(1),
+    }
+}

@@ -1,0 +1,41 @@
+//! One module per subcommand.
+
+pub(crate) mod check;
+pub(crate) mod generate;
+pub(crate) mod maklink;
+
+use std::path::Path;
+
+use anyhow::Context as _;
+use rcpso_geometry::map::{LoadedMap, MapOptions};
+use rcpso_geometry::{Decomposition, Map};
+
+use crate::{Failure, bad_input};
+
+/// Reads, parses and validates a map file; prints its repair notes on stderr.
+pub(crate) fn load_map(path: &Path) -> Result<Map, Failure> {
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("cannot read map file {}", path.display()))
+        .map_err(bad_input)?;
+    let LoadedMap { map, notes } =
+        Map::from_toml_str(&text, &path.display().to_string(), &MapOptions::default())
+            .map_err(bad_input)?;
+    for note in notes {
+        eprintln!("rcpso: note: {note}");
+    }
+    Ok(map)
+}
+
+/// The MAKLINK decomposition; an error is the map's fault (an invalid pinned link).
+pub(crate) fn decompose(map: &Map, path: &Path) -> Result<Decomposition, Failure> {
+    rcpso_geometry::maklink::maklink(map)
+        .with_context(|| format!("{}: cannot decompose the free space", path.display()))
+        .map_err(bad_input)
+}
+
+/// Writes `text` to `path`.
+pub(crate) fn write_file(path: &Path, text: &str) -> Result<(), Failure> {
+    std::fs::write(path, text)
+        .with_context(|| format!("cannot write {}", path.display()))
+        .map_err(bad_input)
+}
