@@ -18,10 +18,12 @@
 pub mod corridor;
 pub mod error;
 pub mod exact;
+pub mod global;
 mod mesh;
 pub mod network;
 
 pub use corridor::Corridor;
 pub use error::{CorridorError, PlanError};
 pub use exact::{CorridorOptimum, exact_corridor};
+pub use global::{GlobalPath, global_shortest_path};
 pub use network::{NetworkGraph, NetworkNode, NetworkPath, dijkstra_path, network_shortest_path};

@@ -27,8 +27,6 @@ pub(crate) struct Mesh<'a> {
     pub vertex_cells: Vec<Vec<usize>>,
     /// Per flat obstacle-vertex id: `(obstacle, vertex index)`.
     pub vertices: Vec<(usize, usize)>,
-    /// Per obstacle: the flat id of its vertex 0.
-    pub offsets: Vec<usize>,
 }
 
 fn key(p: Point) -> (u64, u64) {
@@ -60,11 +58,9 @@ impl<'a> Mesh<'a> {
                 link_cells[l].len()
             )));
         }
-        let mut offsets = Vec::with_capacity(dec.obstacles.len());
         let mut vertices = Vec::new();
         let mut ids: HashMap<(u64, u64), usize> = HashMap::new();
         for (o, poly) in dec.obstacles.iter().enumerate() {
-            offsets.push(vertices.len());
             for (i, &v) in poly.vertices().iter().enumerate() {
                 ids.entry(key(v)).or_insert(vertices.len());
                 vertices.push((o, i));
@@ -108,7 +104,6 @@ impl<'a> Mesh<'a> {
             vertex_id,
             vertex_cells,
             vertices,
-            offsets,
         })
     }
 

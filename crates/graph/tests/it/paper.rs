@@ -106,3 +106,34 @@ fn exact_439_0011() {
     assert!(opt.length <= at_reference + 1e-9);
     assert!((at_reference - 439.0011).abs() < 5e-4);
 }
+
+#[test]
+fn global_437_7698() {
+    let dec = paper_decomposition();
+    let path =
+        rcpso_graph::global_shortest_path(&dec, pt(START.0, START.1), pt(GOAL.0, GOAL.1)).unwrap();
+    assert!(
+        (path.length - 437.7698).abs() < 1e-4,
+        "length {}",
+        path.length
+    );
+    assert_eq!(
+        path.points,
+        vec![
+            pt(START.0, START.1),
+            pt(66., 288.),
+            pt(95., 214.),
+            pt(123., 163.),
+            pt(GOAL.0, GOAL.1)
+        ]
+    );
+    // Its corridor's exact optimum is the path itself.
+    let opt = exact_corridor(&path.corridor).unwrap();
+    assert!(
+        (opt.length - path.length).abs() < 1e-9,
+        "{} vs {}: {:?}",
+        opt.length,
+        path.length,
+        path.corridor
+    );
+}
