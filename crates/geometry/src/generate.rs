@@ -108,6 +108,8 @@ pub fn generate(options: &GenerateOptions) -> Result<MapSpec, GenerateError> {
     cells.shuffle(&mut rng);
     cells.truncate(n);
     let concave = ((concave_share * n as f64).round() as usize).min(n);
+    let mut is_concave: Vec<bool> = (0..n).map(|i| i < concave).collect();
+    is_concave.shuffle(&mut rng);
     let usable = 0.4 * cell;
     let mut obstacles = Vec::with_capacity(n);
     for (idx, &(i, j)) in cells.iter().enumerate() {
@@ -118,7 +120,7 @@ pub fn generate(options: &GenerateOptions) -> Result<MapSpec, GenerateError> {
                 rng.random_range(-1.0..=1.0) * slack,
                 rng.random_range(-1.0..=1.0) * slack,
             );
-        let shape = if idx < concave {
+        let shape = if is_concave[idx] {
             if rng.random::<f64>() < 0.5 {
                 Shape::L
             } else {

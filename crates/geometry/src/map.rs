@@ -608,14 +608,22 @@ impl fmt::Display for NoteKind {
         match self {
             NoteKind::RepeatedVertices { obstacle, vertices } => write!(
                 f,
-                "obstacle {obstacle}: dropped repeated vertex{} {}",
-                if vertices.len() == 1 { "" } else { "es" },
+                "obstacle {obstacle}: dropped repeated {} {}",
+                if vertices.len() == 1 {
+                    "vertex"
+                } else {
+                    "vertices"
+                },
                 List(vertices)
             ),
             NoteKind::CollinearVertices { obstacle, vertices } => write!(
                 f,
-                "obstacle {obstacle}: dropped collinear vertex{} {}",
-                if vertices.len() == 1 { "" } else { "es" },
+                "obstacle {obstacle}: dropped collinear {} {}",
+                if vertices.len() == 1 {
+                    "vertex"
+                } else {
+                    "vertices"
+                },
                 List(vertices)
             ),
             NoteKind::Merged {

@@ -11,8 +11,8 @@ use crate::{Bounds, Point};
 #[serde(deny_unknown_fields)]
 struct RawMap {
     name: Option<String>,
-    start: Spanned<[f64; 2]>,
-    goal: Spanned<[f64; 2]>,
+    start: Spanned<Xy>,
+    goal: Spanned<Xy>,
     robot_radius: Option<Spanned<f64>>,
     bounds: RawBounds,
     #[serde(default)]
@@ -24,21 +24,56 @@ struct RawMap {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawBounds {
-    min: Spanned<[f64; 2]>,
-    max: Spanned<[f64; 2]>,
+    min: Spanned<Xy>,
+    max: Spanned<Xy>,
 }
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawObstacle {
-    vertices: Vec<Spanned<[f64; 2]>>,
+    vertices: Vec<Spanned<Xy>>,
 }
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawPinned {
-    from: Spanned<[f64; 2]>,
-    to: Spanned<[f64; 2]>,
+    from: Spanned<Xy>,
+    to: Spanned<Xy>,
+}
+
+/// A point as the file writes it: an array of exactly two numbers (integers accepted).
+/// serde's own `[f64; 2]` would silently ignore a third element.
+#[derive(Clone, Copy, Debug)]
+struct Xy([f64; 2]);
+
+impl<'de> Deserialize<'de> for Xy {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> serde::de::Visitor<'de> for V {
+            type Value = Xy;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("a point [x, y] of two numbers")
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<Xy, A::Error> {
+                use serde::de::Error;
+                let x: f64 = seq
+                    .next_element()?
+                    .ok_or_else(|| A::Error::invalid_length(0, &self))?;
+                let y: f64 = seq
+                    .next_element()?
+                    .ok_or_else(|| A::Error::invalid_length(1, &self))?;
+                let mut extra = 0usize;
+                while seq.next_element::<serde::de::IgnoredAny>()?.is_some() {
+                    extra += 1;
+                }
+                if extra > 0 {
+                    return Err(A::Error::invalid_length(2 + extra, &self));
+                }
+                Ok(Xy([x, y]))
+            }
+        }
+        d.deserialize_seq(V)
+    }
 }
 
 /// The lines (from 1) where the parts of a map file are; all `None` for a map built
@@ -118,8 +153,8 @@ impl LineIndex {
     }
 }
 
-fn point(a: [f64; 2]) -> Point {
-    Point::new(a[0], a[1])
+fn point(a: Xy) -> Point {
+    Point::new(a.0[0], a.0[1])
 }
 
 /// Parses map text into a spec and the lines of its parts.
