@@ -1,0 +1,475 @@
+//! Ant Colony System (Dorigo & Gambardella 1997) on a discretized [`LegProblem`], as Tan
+//! et al. apply it to MAKLINK corridors: each coordinate offers a few evenly spaced values
+//! and an ant picks one value per coordinate, in order, from the fixed start to the fixed
+//! end.
+
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+use crate::error::{OptimizerError, check_count, check_range};
+use crate::executor::{Outcome, Solver, Step, run};
+use crate::observer::{Observer, mean_std};
+use crate::problem::{LegProblem, bounds_of};
+
+/// Where the pheromone sits.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Pheromone {
+    /// On the points: one τ per value of each coordinate (`dimension × points` trails), as
+    /// Tan et al. lay it on the points of each MAKLINK link. An ant that leaves the best
+    /// tour at one coordinate still follows the trail at the next ones.
+    Points,
+    /// On the legs: one τ per pair of consecutive values (`points²` trails per pair of
+    /// coordinates), the literal graph of Dorigo & Gambardella's TSP formulation.
+    Legs,
+}
+
+/// Settings of an Ant Colony System run. Names follow Dorigo & Gambardella (1997): α is
+/// the *global* pheromone decay and ρ the *local* one; the pheromone exponent is 1, as in
+/// ACS.
+///
+/// The graph: coordinate `j` offers `points` values
+/// `lower_j + (upper_j − lower_j)·m/(points − 1)`, `m = 0..points`; an edge joins each
+/// value of coordinate `j − 1` (or the start, for `j = 0`) to each value of coordinate `j`
+/// and carries pheromone τ; its heuristic is η = 1 / leg cost. The last leg, to the fixed
+/// end, involves no choice and carries no pheromone.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct AcsConfig {
+    /// Ants m per iteration (D&G: 10).
+    pub ants: usize,
+    /// Iterations (200, as for the swarms).
+    pub iterations: usize,
+    /// Values per coordinate (11: p = 0, 0.1, ..., 1 on [0, 1]).
+    pub points: usize,
+    /// Where the pheromone sits (points).
+    pub pheromone: Pheromone,
+    /// Improve every ant's tour by a first-improvement local search that moves one
+    /// coordinate one point up or down while that shortens the tour, as D&G's ACS-3-opt
+    /// improves every ant's tour by 3-opt before the global update (off: plain ACS).
+    pub local_search: bool,
+    /// Global pheromone decay α (D&G: 0.1): after each iteration every edge of the best
+    /// tour so far gets `τ ← (1 − α)·τ + α / L_best`.
+    pub alpha: f64,
+    /// Heuristic exponent β (D&G: 2): an edge's attractiveness is `τ·η^β`.
+    pub beta: f64,
+    /// Local pheromone decay ρ (D&G: 0.1): each edge an ant takes gets
+    /// `τ ← (1 − ρ)·τ + ρ·τ0` at once.
+    pub rho: f64,
+    /// Exploitation probability q0 (D&G: 0.9): with probability q0 an ant takes the most
+    /// attractive edge, otherwise it draws one with probability proportional to `τ·η^β`
+    /// (the pseudo-random proportional rule).
+    pub q0: f64,
+    /// Legs cheaper than this fraction of the mean leg count as that fraction of it in
+    /// the heuristic, so that a zero-cost leg (consecutive coordinates whose values meet)
+    /// has a finite η instead of an infinite one.
+    pub min_leg_fraction: f64,
+    /// Initial pheromone τ0; `None` (D&G) means `1 / (legs · L_greedy)`, where `legs` is
+    /// the dimension + 1 and `L_greedy` the cost of the tour that always takes the
+    /// cheapest next leg.
+    pub tau0: Option<f64>,
+}
+
+impl Default for AcsConfig {
+    fn default() -> Self {
+        AcsConfig {
+            ants: 10,
+            iterations: 200,
+            points: 11,
+            pheromone: Pheromone::Points,
+            local_search: true,
+            alpha: 0.1,
+            beta: 2.0,
+            rho: 0.1,
+            q0: 0.9,
+            min_leg_fraction: 1e-6,
+            tau0: None,
+        }
+    }
+}
+
+impl AcsConfig {
+    /// Checks every setting.
+    ///
+    /// # Errors
+    /// [`OptimizerError::ZeroCount`] for zero ants or iterations,
+    /// [`OptimizerError::TooFewPoints`] for fewer than 2 points,
+    /// [`OptimizerError::InvalidParameter`] for α, ρ or q0 outside `[0, 1]`, β outside
+    /// `[0, 100]`, or τ0 not finite and positive.
+    pub fn validate(&self) -> Result<(), OptimizerError> {
+        check_count("ants", self.ants)?;
+        check_count("iterations", self.iterations)?;
+        if self.points < 2 {
+            return Err(OptimizerError::TooFewPoints {
+                points: self.points,
+            });
+        }
+        check_range("alpha", self.alpha, 0.0, 1.0, "a finite value in [0, 1]")?;
+        check_range("rho", self.rho, 0.0, 1.0, "a finite value in [0, 1]")?;
+        check_range("q0", self.q0, 0.0, 1.0, "a finite value in [0, 1]")?;
+        check_range(
+            "min_leg_fraction",
+            self.min_leg_fraction,
+            0.0,
+            1e6,
+            "a finite value in [0, 1e6]",
+        )?;
+        check_range("beta", self.beta, 0.0, 100.0, "a finite value in [0, 100]")?;
+        if let Some(tau0) = self.tau0 {
+            check_range(
+                "tau0",
+                tau0,
+                f64::MIN_POSITIVE,
+                f64::MAX,
+                "a finite positive value",
+            )?;
+        }
+        Ok(())
+    }
+}
+
+/// An ant colony: the state and buffers of an [`AcsConfig`] run.
+///
+/// # Complexity
+/// Initialization makes `2·k + (d − 1)·k²` leg-cost calls (`k` points, `d` coordinates)
+/// to tabulate the graph, and one greedy tour. Each iteration builds `ants` tours of
+/// `O(d·k)` work each; no allocation. Evaluations count complete tours.
+#[derive(Debug, Clone)]
+pub struct Acs {
+    config: AcsConfig,
+    d: usize,
+    k: usize,
+    values: Vec<f64>,
+    legs: Vec<f64>,
+    heuristic: Vec<f64>,
+    tau: Vec<f64>,
+    last: Vec<f64>,
+    tau0: f64,
+    tour: Vec<usize>,
+    best_tour: Vec<usize>,
+    best_position: Vec<f64>,
+    best_cost: f64,
+    scores: Vec<f64>,
+    costs: Vec<f64>,
+}
+
+impl Acs {
+    /// A colony with these settings (checked).
+    ///
+    /// # Errors
+    /// See [`AcsConfig::validate`].
+    pub fn new(config: AcsConfig) -> Result<Self, OptimizerError> {
+        config.validate()?;
+        Ok(Self {
+            config,
+            d: 0,
+            k: 0,
+            values: Vec::new(),
+            legs: Vec::new(),
+            heuristic: Vec::new(),
+            tau: Vec::new(),
+            last: Vec::new(),
+            tau0: 0.0,
+            tour: Vec::new(),
+            best_tour: Vec::new(),
+            best_position: Vec::new(),
+            best_cost: f64::NAN,
+            scores: Vec::new(),
+            costs: Vec::new(),
+        })
+    }
+
+    /// The settings.
+    pub fn config(&self) -> &AcsConfig {
+        &self.config
+    }
+
+    /// The initial pheromone τ0 of the last run.
+    pub fn tau0(&self) -> f64 {
+        self.tau0
+    }
+
+    /// Offset of the row of edges from value `prev` of coordinate `j − 1` (or from the
+    /// start when `j = 0`) into coordinate `j`.
+    #[inline]
+    fn row(&self, j: usize, prev: usize) -> usize {
+        if j == 0 {
+            0
+        } else {
+            self.k + (j - 1) * self.k * self.k + prev * self.k
+        }
+    }
+
+    /// Index of the trail of the edge `row + m` (see [`Acs::row`]) into value `m` of
+    /// coordinate `j`.
+    #[inline]
+    fn trail(&self, j: usize, row: usize, m: usize) -> usize {
+        match self.config.pheromone {
+            Pheromone::Points => j * self.k + m,
+            Pheromone::Legs => row + m,
+        }
+    }
+
+    /// Cost of the legs into and out of coordinate `j` if it took value `m`, the other
+    /// coordinates of `self.tour` unchanged.
+    fn around(&self, j: usize, m: usize) -> f64 {
+        let prev = if j == 0 { 0 } else { self.tour[j - 1] };
+        let into = self.legs[self.row(j, prev) + m];
+        let out = if j + 1 == self.d {
+            self.last[m]
+        } else {
+            self.legs[self.row(j + 1, m) + self.tour[j + 1]]
+        };
+        into + out
+    }
+
+    /// First-improvement local search on `self.tour` (cost `cost`): move one coordinate
+    /// one point while that helps. Returns the new cost and the moves tried.
+    fn improve(&mut self, mut cost: f64) -> (f64, u64) {
+        let mut tried = 0;
+        let mut improved = true;
+        while improved {
+            improved = false;
+            for j in 0..self.d {
+                let m = self.tour[j];
+                let here = self.around(j, m);
+                for next in [m.wrapping_sub(1), m + 1] {
+                    if next >= self.k {
+                        continue;
+                    }
+                    tried += 1;
+                    let there = self.around(j, next);
+                    if there < here {
+                        self.tour[j] = next;
+                        cost += there - here;
+                        improved = true;
+                        break;
+                    }
+                }
+            }
+        }
+        (cost, tried)
+    }
+
+    /// Builds one tour into `self.tour` (with local pheromone updates) and returns its cost.
+    fn construct(&mut self, rng: &mut ChaCha8Rng) -> f64 {
+        let (k, q0, rho, tau0) = (self.k, self.config.q0, self.config.rho, self.tau0);
+        let mut prev = 0;
+        let mut cost = 0.0;
+        for j in 0..self.d {
+            let row = self.row(j, prev);
+            let mut total = 0.0;
+            let mut arg = 0;
+            for m in 0..k {
+                let s = self.tau[self.trail(j, row, m)] * self.heuristic[row + m];
+                self.scores[m] = s;
+                total += s;
+                if s > self.scores[arg] {
+                    arg = m;
+                }
+            }
+            let q: f64 = rng.random();
+            let choice = if q < q0 || !(total > 0.0 && total.is_finite()) {
+                arg
+            } else {
+                let mut u = rng.random::<f64>() * total;
+                let mut pick = k - 1;
+                for m in 0..k {
+                    u -= self.scores[m];
+                    if u < 0.0 {
+                        pick = m;
+                        break;
+                    }
+                }
+                // Never pick a zero-score edge through rounding at the end of the scan.
+                if self.scores[pick] > 0.0 { pick } else { arg }
+            };
+            let e = self.trail(j, row, choice);
+            self.tau[e] = (1.0 - rho) * self.tau[e] + rho * tau0;
+            cost += self.legs[row + choice];
+            self.tour[j] = choice;
+            prev = choice;
+        }
+        cost + self.last[prev]
+    }
+}
+
+impl<P: LegProblem + ?Sized> Solver<P> for Acs {
+    fn iterations(&self) -> usize {
+        self.config.iterations
+    }
+
+    fn init(&mut self, problem: &P, rng: &mut ChaCha8Rng) -> Result<Step, OptimizerError> {
+        let _ = rng; // initialization is deterministic
+        let (mut lower, mut upper) = (Vec::new(), Vec::new());
+        bounds_of(problem, &mut lower, &mut upper)?;
+        let (d, k) = (problem.dimension(), self.config.points);
+        self.d = d;
+        self.k = k;
+        self.values.clear();
+        for j in 0..d {
+            for m in 0..k {
+                let v = if m + 1 == k {
+                    upper[j]
+                } else {
+                    lower[j] + (upper[j] - lower[j]) * (m as f64 / (k - 1) as f64)
+                };
+                self.values.push(v);
+            }
+        }
+        let size = k + (d - 1) * k * k;
+        self.legs.clear();
+        self.legs.resize(size, 0.0);
+        for m in 0..k {
+            self.legs[m] = problem.leg_cost(0, None, Some(self.values[m]));
+        }
+        for j in 1..d {
+            for a in 0..k {
+                let from = Some(self.values[(j - 1) * k + a]);
+                for b in 0..k {
+                    let at = self.row(j, a) + b;
+                    self.legs[at] = problem.leg_cost(j, from, Some(self.values[j * k + b]));
+                }
+            }
+        }
+        self.last.clear();
+        self.last
+            .extend((0..k).map(|m| problem.leg_cost(d, Some(self.values[(d - 1) * k + m]), None)));
+        // η = 1 / leg, with legs below a millionth of the mean leg counted as that much
+        // (a zero-length leg would otherwise make η infinite).
+        let finite: Vec<f64> = self
+            .legs
+            .iter()
+            .copied()
+            .filter(|l| l.is_finite())
+            .collect();
+        let mean = finite.iter().sum::<f64>() / finite.len().max(1) as f64;
+        let floor = if mean > 0.0 && mean.is_finite() {
+            (self.config.min_leg_fraction * mean).max(f64::MIN_POSITIVE)
+        } else {
+            1.0
+        };
+        let beta = self.config.beta;
+        self.heuristic.clear();
+        self.heuristic.extend(self.legs.iter().map(|&l| {
+            if l.is_finite() {
+                (1.0 / l.max(floor)).powf(beta)
+            } else {
+                0.0
+            }
+        }));
+        // Greedy tour for τ0 (and as the first best so far).
+        self.tour.clear();
+        self.tour.resize(d, 0);
+        let mut prev = 0;
+        let mut greedy = 0.0;
+        for j in 0..d {
+            let row = self.row(j, prev);
+            let mut arg = 0;
+            for m in 1..k {
+                if self.legs[row + m] < self.legs[row + arg] {
+                    arg = m;
+                }
+            }
+            greedy += self.legs[row + arg];
+            self.tour[j] = arg;
+            prev = arg;
+        }
+        greedy += self.last[prev];
+        self.tau0 = match self.config.tau0 {
+            Some(t) => t,
+            None if greedy > 0.0 && greedy.is_finite() => 1.0 / ((d + 1) as f64 * greedy),
+            None => 1.0,
+        };
+        let trails = match self.config.pheromone {
+            Pheromone::Points => d * k,
+            Pheromone::Legs => size,
+        };
+        self.tau.clear();
+        self.tau.resize(trails, self.tau0);
+        self.best_tour.clone_from(&self.tour);
+        self.best_cost = greedy;
+        self.best_position.clear();
+        self.best_position.extend(
+            self.tour
+                .iter()
+                .enumerate()
+                .map(|(j, &m)| self.values[j * k + m]),
+        );
+        self.scores.clear();
+        self.scores.resize(k, 0.0);
+        self.costs.clear();
+        self.costs.resize(self.config.ants, 0.0);
+        Ok(Step {
+            evaluations: 1,
+            mean: greedy,
+            std: 0.0,
+        })
+    }
+
+    fn next_iter(&mut self, _problem: &P, _t: usize, rng: &mut ChaCha8Rng) -> Step {
+        let k = self.k;
+        let mut evaluations = self.config.ants as u64;
+        for a in 0..self.config.ants {
+            let mut cost = self.construct(rng);
+            if self.config.local_search {
+                let (c, tried) = self.improve(cost);
+                cost = c;
+                evaluations += tried;
+            }
+            self.costs[a] = cost;
+            if cost < self.best_cost || (self.best_cost.is_nan() && !cost.is_nan()) {
+                self.best_cost = cost;
+                self.best_tour.copy_from_slice(&self.tour);
+            }
+        }
+        for (j, &m) in self.best_tour.iter().enumerate() {
+            self.best_position[j] = self.values[j * k + m];
+        }
+        // Global update on the best tour so far.
+        let (alpha, deposit) = (self.config.alpha, 1.0 / self.best_cost);
+        let mut prev = 0;
+        for j in 0..self.d {
+            let m = self.best_tour[j];
+            let e = self.trail(j, self.row(j, prev), m);
+            self.tau[e] = (1.0 - alpha) * self.tau[e] + alpha * deposit;
+            prev = m;
+        }
+        let (mean, std) = mean_std(&self.costs);
+        Step {
+            evaluations,
+            mean,
+            std,
+        }
+    }
+
+    fn best_cost(&self) -> f64 {
+        self.best_cost
+    }
+
+    fn best_position(&self) -> &[f64] {
+        &self.best_position
+    }
+}
+
+/// Runs the Ant Colony System on `problem` from `seed`.
+///
+/// # Errors
+/// A bad configuration or problem (see [`AcsConfig::validate`] and
+/// [`crate::Problem`]).
+///
+/// # Complexity
+/// See [`Acs`]: `O(d·k²)` leg costs once, then `O(ants·d·k)` per iteration.
+pub fn acs<P, O>(
+    problem: &P,
+    config: &AcsConfig,
+    seed: u64,
+    observer: &mut O,
+) -> Result<Outcome, OptimizerError>
+where
+    P: LegProblem + ?Sized,
+    O: Observer + ?Sized,
+{
+    let mut colony = Acs::new(*config)?;
+    run(problem, &mut colony, seed, observer)
+}

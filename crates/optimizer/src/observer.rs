@@ -1,0 +1,148 @@
+//! Observers: see every iteration of a run (argmin style), e.g. to record convergence.
+
+use serde::{Deserialize, Serialize};
+
+/// What an observer sees after each iteration `1..=iterations` (not after initialization).
+#[derive(Debug, Clone, Copy)]
+pub struct Iteration<'a> {
+    /// 1-based iteration number.
+    pub iteration: usize,
+    /// Best cost found so far (the convergence curve).
+    pub best_cost: f64,
+    /// Where it was found.
+    pub best_position: &'a [f64],
+    /// Mean of the costs of the population's current members (the swarm's particles or
+    /// the colony's tours of this iteration).
+    pub mean: f64,
+    /// Population standard deviation of those costs.
+    pub std: f64,
+    /// Cost evaluations so far, initialization included.
+    pub evaluations: u64,
+    /// The paper's E (Eq. 6): mean of `L_1, ..., L_t`, where `L_i` is the best cost so far
+    /// at iteration `i`.
+    pub e: f64,
+    /// The paper's D (Eq. 7): population standard deviation of `L_1, ..., L_t`.
+    pub d: f64,
+}
+
+/// Something that watches a run iteration by iteration.
+///
+/// `()` ignores everything; any `FnMut(&Iteration<'_>)` closure is an observer; [`Trace`]
+/// records everything.
+pub trait Observer {
+    /// Called once after every iteration.
+    fn observe(&mut self, iteration: &Iteration<'_>);
+}
+
+impl Observer for () {
+    fn observe(&mut self, _: &Iteration<'_>) {}
+}
+
+impl<F: FnMut(&Iteration<'_>)> Observer for F {
+    fn observe(&mut self, iteration: &Iteration<'_>) {
+        self(iteration)
+    }
+}
+
+/// Records every iteration: one entry per iteration in each vector.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Trace {
+    /// Best cost so far.
+    pub best: Vec<f64>,
+    /// Mean of the population's current costs.
+    pub mean: Vec<f64>,
+    /// Standard deviation of the population's current costs.
+    pub std: Vec<f64>,
+    /// Evaluations so far.
+    pub evaluations: Vec<u64>,
+    /// The paper's E (Eq. 6).
+    #[serde(rename = "E")]
+    pub e: Vec<f64>,
+    /// The paper's D (Eq. 7).
+    #[serde(rename = "D")]
+    pub d: Vec<f64>,
+}
+
+impl Trace {
+    /// An empty trace with room for `iterations` entries (so recording does not allocate).
+    pub fn with_capacity(iterations: usize) -> Self {
+        Self {
+            best: Vec::with_capacity(iterations),
+            mean: Vec::with_capacity(iterations),
+            std: Vec::with_capacity(iterations),
+            evaluations: Vec::with_capacity(iterations),
+            e: Vec::with_capacity(iterations),
+            d: Vec::with_capacity(iterations),
+        }
+    }
+}
+
+impl Observer for Trace {
+    fn observe(&mut self, it: &Iteration<'_>) {
+        self.best.push(it.best_cost);
+        self.mean.push(it.mean);
+        self.std.push(it.std);
+        self.evaluations.push(it.evaluations);
+        self.e.push(it.e);
+        self.d.push(it.d);
+    }
+}
+
+/// Running mean and population standard deviation (Welford), for Eq. 6 and 7.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct Running {
+    n: u64,
+    mean: f64,
+    m2: f64,
+}
+
+impl Running {
+    pub(crate) fn push(&mut self, x: f64) {
+        self.n += 1;
+        let delta = x - self.mean;
+        self.mean += delta / self.n as f64;
+        self.m2 += delta * (x - self.mean);
+    }
+    pub(crate) fn mean(&self) -> f64 {
+        self.mean
+    }
+    pub(crate) fn std(&self) -> f64 {
+        if self.n == 0 {
+            0.0
+        } else {
+            (self.m2.max(0.0) / self.n as f64).sqrt()
+        }
+    }
+}
+
+/// Mean and population standard deviation of `xs` (0, 0 for an empty slice).
+pub(crate) fn mean_std(xs: &[f64]) -> (f64, f64) {
+    if xs.is_empty() {
+        return (0.0, 0.0);
+    }
+    let n = xs.len() as f64;
+    let mean = xs.iter().sum::<f64>() / n;
+    let var = xs.iter().map(|x| (x - mean) * (x - mean)).sum::<f64>() / n;
+    (mean, var.sqrt())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn running_matches_eq_6_and_7() {
+        let xs = [3.0, 1.0, 4.0, 1.0, 5.0, 9.0, 2.0, 6.0];
+        let mut r = Running::default();
+        for (k, &x) in xs.iter().enumerate() {
+            r.push(x);
+            let (m, s) = mean_std(&xs[..=k]);
+            assert!((r.mean() - m).abs() < 1e-12);
+            assert!((r.std() - s).abs() < 1e-12);
+        }
+        // Population (1/n) standard deviation, not the sample one.
+        let (m, s) = mean_std(&[1.0, 3.0]);
+        assert_eq!((m, s), (2.0, 1.0));
+        assert_eq!(mean_std(&[]), (0.0, 0.0));
+    }
+}

@@ -1,0 +1,505 @@
+//! Particle swarm optimization (Eq. 1) with the paper's two variants: RCPSO and basic PSO.
+
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+use crate::error::{OptimizerError, check_count, check_range};
+use crate::executor::{Outcome, Solver, Step, run};
+use crate::inertia::Inertia;
+use crate::observer::{Observer, mean_std};
+use crate::problem::{Problem, bounds_of};
+
+/// What happens to a coordinate that Eq. 1 moves outside its bounds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Boundary {
+    /// Put it on the nearest bound (basic PSO). The velocity is kept.
+    Clamp,
+    /// Re-sample it uniformly inside its bounds: `x = lower + (upper − lower) · rand`
+    /// (Eq. 9 with the lower bound added; RCPSO). The velocity is kept.
+    Resample,
+}
+
+/// The GA crossover operator RCPSO applies to every personal best each iteration.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum CrossoverOperator {
+    /// Whole arithmetic crossover: `child = λ·pbest + (1 − λ)·partner`, one
+    /// `λ ~ U(0, 1)` per child.
+    Arithmetic,
+    /// Uniform crossover: each coordinate from the partner with probability 1/2.
+    Uniform,
+    /// BLX-α (Eshelman & Schaffer 1993): coordinate `j` of the child is uniform in
+    /// `[min − α·I, max + α·I]` where `min`, `max` are the parents' coordinates and
+    /// `I = max − min`; a child coordinate beyond a bound is put on that bound.
+    Blend {
+        /// α ≥ 0 (0.5 is the classic choice).
+        alpha: f64,
+    },
+}
+
+/// Whom a personal best is crossed with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CrossoverPartner {
+    /// The global best.
+    GlobalBest,
+    /// Another particle's personal best, chosen uniformly (the global best's particle
+    /// included; the particle itself excluded).
+    RandomPersonalBest,
+}
+
+/// RCPSO's crossover of personal bests: the child replaces the personal best only if it
+/// costs strictly less.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Crossover {
+    /// The operator.
+    pub operator: CrossoverOperator,
+    /// The partner.
+    pub partner: CrossoverPartner,
+}
+
+impl Default for Crossover {
+    /// Our choice for RCPSO; see the crate documentation for why.
+    fn default() -> Self {
+        Crossover {
+            operator: CrossoverOperator::Blend { alpha: 1.0 },
+            partner: CrossoverPartner::GlobalBest,
+        }
+    }
+}
+
+/// Settings of a particle swarm run. [`PsoConfig::rcpso`] and [`PsoConfig::basic`] give
+/// the paper's two variants with the paper's settings.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct PsoConfig {
+    /// Swarm size n (paper: 60).
+    pub particles: usize,
+    /// iter_max (paper: 200).
+    pub iterations: usize,
+    /// Cognitive coefficient c1 (paper: 0.2).
+    pub c1: f64,
+    /// Social coefficient c2 (paper: 0.2).
+    pub c2: f64,
+    /// Inertia schedule (paper: constant 0.28, also linear and exponential).
+    pub inertia: Inertia,
+    /// Optional velocity limit, as a fraction of each coordinate's range:
+    /// `|v_j| ≤ limit · (upper_j − lower_j)`. The paper uses none.
+    pub velocity_limit: Option<f64>,
+    /// Out-of-bounds handling.
+    pub boundary: Boundary,
+    /// Crossover of personal bests (RCPSO), or none (basic PSO).
+    pub crossover: Option<Crossover>,
+}
+
+impl Default for PsoConfig {
+    /// [`PsoConfig::rcpso`].
+    fn default() -> Self {
+        Self::rcpso()
+    }
+}
+
+impl PsoConfig {
+    /// RCPSO with the paper's settings: 60 particles, 200 iterations, c1 = c2 = 0.2,
+    /// constant ω = 0.28, re-sampling at the bounds, [`Crossover::default`].
+    pub const fn rcpso() -> Self {
+        PsoConfig {
+            particles: 60,
+            iterations: 200,
+            c1: 0.2,
+            c2: 0.2,
+            inertia: Inertia::Constant {
+                w: crate::inertia::PAPER_W,
+            },
+            velocity_limit: None,
+            boundary: Boundary::Resample,
+            crossover: Some(Crossover {
+                operator: CrossoverOperator::Blend { alpha: 1.0 },
+                partner: CrossoverPartner::GlobalBest,
+            }),
+        }
+    }
+
+    /// Basic PSO with the same settings: no crossover, positions clamped to the bounds.
+    pub const fn basic() -> Self {
+        let mut c = Self::rcpso();
+        c.boundary = Boundary::Clamp;
+        c.crossover = None;
+        c
+    }
+
+    /// Checks every setting.
+    ///
+    /// # Errors
+    /// [`OptimizerError::ZeroCount`] for zero particles or iterations,
+    /// [`OptimizerError::InvalidParameter`] for a coefficient, weight, velocity limit or
+    /// α that is not finite or out of range.
+    pub fn validate(&self) -> Result<(), OptimizerError> {
+        check_count("particles", self.particles)?;
+        check_count("iterations", self.iterations)?;
+        check_range("c1", self.c1, 0.0, 10.0, "a finite value in [0, 10]")?;
+        check_range("c2", self.c2, 0.0, 10.0, "a finite value in [0, 10]")?;
+        self.inertia.validate()?;
+        if let Some(limit) = self.velocity_limit {
+            check_range(
+                "velocity_limit",
+                limit,
+                f64::MIN_POSITIVE,
+                f64::MAX,
+                "a finite positive fraction of the range",
+            )?;
+        }
+        if let Some(Crossover {
+            operator: CrossoverOperator::Blend { alpha },
+            ..
+        }) = self.crossover
+        {
+            check_range("alpha", alpha, 0.0, 10.0, "a finite value in [0, 10]")?;
+        }
+        Ok(())
+    }
+}
+
+/// `a` is a better cost than `b` (NaN is worse than everything).
+#[inline]
+fn better(a: f64, b: f64) -> bool {
+    a < b || (b.is_nan() && !a.is_nan())
+}
+
+/// The random factors r1, r2 of Eq. 1 come from 16 random bits each (65,536 equally
+/// spaced levels, midpoints): a quarter of the random bytes of 53-bit draws, which would
+/// otherwise dominate the run time, and no measurable effect on the search.
+#[inline]
+fn unit16(bits: u16) -> f64 {
+    (f64::from(bits) + 0.5) * (1.0 / 65536.0)
+}
+
+/// A particle swarm: the state and buffers of a [`PsoConfig`] run.
+///
+/// Positions, velocities and personal bests are stored particle after particle
+/// (row-major); all buffers are sized in [`Solver::init`] and reused by later runs.
+///
+/// # Complexity
+/// Per iteration: `n` cost evaluations (basic PSO) or `2n` (RCPSO: the crossover
+/// children, then the moved particles), `O(n·d)` other work and `4·n·d` random bytes for
+/// r1 and r2; no allocation.
+#[derive(Debug, Clone)]
+pub struct ParticleSwarm {
+    config: PsoConfig,
+    n: usize,
+    d: usize,
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+    range: Vec<f64>,
+    vmax: Vec<f64>,
+    x: Vec<f64>,
+    v: Vec<f64>,
+    cost: Vec<f64>,
+    pb: Vec<f64>,
+    pb_cost: Vec<f64>,
+    gb: Vec<f64>,
+    gb_cost: f64,
+    child: Vec<f64>,
+    child_cost: Vec<f64>,
+    r: Vec<u16>,
+}
+
+impl ParticleSwarm {
+    /// A swarm with these settings (checked).
+    ///
+    /// # Errors
+    /// See [`PsoConfig::validate`].
+    pub fn new(config: PsoConfig) -> Result<Self, OptimizerError> {
+        config.validate()?;
+        Ok(Self {
+            config,
+            n: 0,
+            d: 0,
+            lower: Vec::new(),
+            upper: Vec::new(),
+            range: Vec::new(),
+            vmax: Vec::new(),
+            x: Vec::new(),
+            v: Vec::new(),
+            cost: Vec::new(),
+            pb: Vec::new(),
+            pb_cost: Vec::new(),
+            gb: Vec::new(),
+            gb_cost: f64::NAN,
+            child: Vec::new(),
+            child_cost: Vec::new(),
+            r: Vec::new(),
+        })
+    }
+
+    /// The settings.
+    pub fn config(&self) -> &PsoConfig {
+        &self.config
+    }
+
+    /// Current positions, particle after particle (`particles × dimension`).
+    pub fn positions(&self) -> &[f64] {
+        &self.x
+    }
+
+    /// Current personal bests, particle after particle.
+    pub fn personal_bests(&self) -> &[f64] {
+        &self.pb
+    }
+
+    /// Sets the global best to the best personal best (ties: lowest index).
+    fn refresh_global_best(&mut self) {
+        let mut best = 0;
+        for i in 1..self.n {
+            if better(self.pb_cost[i], self.pb_cost[best]) {
+                best = i;
+            }
+        }
+        self.gb_cost = self.pb_cost[best];
+        self.gb
+            .copy_from_slice(&self.pb[best * self.d..(best + 1) * self.d]);
+    }
+
+    /// Crosses every personal best with its partner; children that are better replace it.
+    fn crossover<P: Problem + ?Sized>(
+        &mut self,
+        problem: &P,
+        cx: Crossover,
+        rng: &mut ChaCha8Rng,
+    ) -> u64 {
+        let (n, d) = (self.n, self.d);
+        if let CrossoverOperator::Blend { .. } = cx.operator {
+            rng.fill(&mut self.r[..n * d]);
+        }
+        for i in 0..n {
+            let partner: &[f64] = match cx.partner {
+                CrossoverPartner::GlobalBest => &self.gb,
+                CrossoverPartner::RandomPersonalBest if n > 1 => {
+                    let mut k = rng.random_range(0..n - 1);
+                    if k >= i {
+                        k += 1;
+                    }
+                    &self.pb[k * d..(k + 1) * d]
+                }
+                CrossoverPartner::RandomPersonalBest => &self.gb,
+            };
+            let parent = &self.pb[i * d..(i + 1) * d];
+            let child = &mut self.child[i * d..(i + 1) * d];
+            match cx.operator {
+                CrossoverOperator::Arithmetic => {
+                    let lambda: f64 = rng.random();
+                    for ((c, &a), &b) in child.iter_mut().zip(parent).zip(partner) {
+                        *c = lambda * a + (1.0 - lambda) * b;
+                    }
+                }
+                CrossoverOperator::Uniform => {
+                    let mut bits = 0u64;
+                    for (j, ((c, &a), &b)) in child.iter_mut().zip(parent).zip(partner).enumerate()
+                    {
+                        if j % 64 == 0 {
+                            bits = rng.random::<u64>();
+                        }
+                        *c = if bits & 1 == 1 { b } else { a };
+                        bits >>= 1;
+                    }
+                }
+                CrossoverOperator::Blend { alpha } => {
+                    let us = &self.r[i * d..(i + 1) * d];
+                    let genes = child
+                        .iter_mut()
+                        .zip(parent.iter().zip(partner))
+                        .zip(us)
+                        .zip(self.lower.iter().zip(&self.upper));
+                    for (((c, (&a, &b)), &u), (&lo, &hi)) in genes {
+                        let (min, spread) = if a <= b { (a, b - a) } else { (b, a - b) };
+                        let y = min - alpha * spread + (1.0 + 2.0 * alpha) * spread * unit16(u);
+                        *c = clamp(y, lo, hi);
+                    }
+                }
+            }
+        }
+        problem.cost_batch(&self.child, &mut self.child_cost);
+        let mut improved = false;
+        for i in 0..n {
+            if better(self.child_cost[i], self.pb_cost[i]) {
+                self.pb_cost[i] = self.child_cost[i];
+                self.pb[i * d..(i + 1) * d].copy_from_slice(&self.child[i * d..(i + 1) * d]);
+                improved |= better(self.child_cost[i], self.gb_cost);
+            }
+        }
+        if improved {
+            self.refresh_global_best();
+        }
+        n as u64
+    }
+
+    /// Eq. 1 for every particle, then the boundary rule.
+    fn move_particles(&mut self, t: usize, rng: &mut ChaCha8Rng) {
+        let d = self.d;
+        let w = self.config.inertia.weight(t, self.config.iterations);
+        let (c1, c2) = (self.config.c1, self.config.c2);
+        rng.fill(&mut self.r[..]);
+        let (r1s, r2s) = self.r.split_at(self.n * d);
+        let rows = self
+            .x
+            .chunks_exact_mut(d)
+            .zip(self.v.chunks_exact_mut(d))
+            .zip(self.pb.chunks_exact(d))
+            .zip(r1s.chunks_exact(d).zip(r2s.chunks_exact(d)));
+        for (((x, v), pb), (r1, r2)) in rows {
+            let coords = x
+                .iter_mut()
+                .zip(v.iter_mut())
+                .zip(pb.iter().zip(&self.gb))
+                .zip(r1.iter().zip(r2))
+                .zip(&self.vmax);
+            for ((((xj, vj), (&p, &g)), (&a, &b)), &vm) in coords {
+                let vel = w * *vj + c1 * unit16(a) * (p - *xj) + c2 * unit16(b) * (g - *xj);
+                let vel = clamp(vel, -vm, vm);
+                *vj = vel;
+                *xj += vel;
+            }
+        }
+        let bounds = || self.lower.iter().zip(&self.upper);
+        match self.config.boundary {
+            Boundary::Clamp => {
+                for x in self.x.chunks_exact_mut(d) {
+                    for (xj, (&lo, &hi)) in x.iter_mut().zip(bounds()) {
+                        *xj = clamp(*xj, lo, hi);
+                    }
+                }
+            }
+            Boundary::Resample => {
+                for x in self.x.chunks_exact_mut(d) {
+                    for (xj, (&lo, &hi)) in x.iter_mut().zip(bounds()) {
+                        if *xj < lo || *xj > hi {
+                            *xj = lo + (hi - lo) * rng.random::<f64>();
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// `x` put into `[lo, hi]` (`lo <= hi`), by plain comparisons that compile to min/max.
+#[inline]
+fn clamp(x: f64, lo: f64, hi: f64) -> f64 {
+    let y = if x < lo { lo } else { x };
+    if y > hi { hi } else { y }
+}
+
+impl<P: Problem + ?Sized> Solver<P> for ParticleSwarm {
+    fn iterations(&self) -> usize {
+        self.config.iterations
+    }
+
+    fn init(&mut self, problem: &P, rng: &mut ChaCha8Rng) -> Result<Step, OptimizerError> {
+        bounds_of(problem, &mut self.lower, &mut self.upper)?;
+        let (n, d) = (self.config.particles, problem.dimension());
+        self.n = n;
+        self.d = d;
+        self.range.clear();
+        self.range
+            .extend(self.lower.iter().zip(&self.upper).map(|(l, u)| u - l));
+        let limit = self.config.velocity_limit;
+        self.vmax.clear();
+        self.vmax.extend(
+            self.range
+                .iter()
+                .map(|r| limit.map_or(f64::INFINITY, |f| f * r)),
+        );
+        for buf in [&mut self.x, &mut self.v, &mut self.pb, &mut self.child] {
+            buf.clear();
+            buf.resize(n * d, 0.0);
+        }
+        for buf in [&mut self.cost, &mut self.pb_cost, &mut self.child_cost] {
+            buf.clear();
+            buf.resize(n, 0.0);
+        }
+        self.gb.clear();
+        self.gb.resize(d, 0.0);
+        self.r.clear();
+        self.r.resize(2 * n * d, 0);
+        // Random coding: uniform positions; velocities such that x + v is uniform too
+        // (SPSO 2011), within the velocity limit.
+        for (x, v) in self.x.chunks_exact_mut(d).zip(self.v.chunks_exact_mut(d)) {
+            for j in 0..d {
+                let (lo, r) = (self.lower[j], self.range[j]);
+                x[j] = lo + r * rng.random::<f64>();
+                let target = lo + r * rng.random::<f64>();
+                v[j] = clamp(target - x[j], -self.vmax[j], self.vmax[j]);
+            }
+        }
+        problem.cost_batch(&self.x, &mut self.cost);
+        self.pb.copy_from_slice(&self.x);
+        self.pb_cost.copy_from_slice(&self.cost);
+        self.refresh_global_best();
+        let (mean, std) = mean_std(&self.cost);
+        Ok(Step {
+            evaluations: n as u64,
+            mean,
+            std,
+        })
+    }
+
+    fn next_iter(&mut self, problem: &P, t: usize, rng: &mut ChaCha8Rng) -> Step {
+        let mut evaluations = 0;
+        if let Some(cx) = self.config.crossover {
+            evaluations += self.crossover(problem, cx, rng);
+        }
+        self.move_particles(t, rng);
+        problem.cost_batch(&self.x, &mut self.cost);
+        evaluations += self.n as u64;
+        let d = self.d;
+        let mut improved = false;
+        for i in 0..self.n {
+            if better(self.cost[i], self.pb_cost[i]) {
+                self.pb_cost[i] = self.cost[i];
+                self.pb[i * d..(i + 1) * d].copy_from_slice(&self.x[i * d..(i + 1) * d]);
+                improved |= better(self.cost[i], self.gb_cost);
+            }
+        }
+        if improved {
+            self.refresh_global_best();
+        }
+        let (mean, std) = mean_std(&self.cost);
+        Step {
+            evaluations,
+            mean,
+            std,
+        }
+    }
+
+    fn best_cost(&self) -> f64 {
+        self.gb_cost
+    }
+
+    fn best_position(&self) -> &[f64] {
+        &self.gb
+    }
+}
+
+/// Runs a particle swarm ([`PsoConfig::rcpso`], [`PsoConfig::basic`] or any other
+/// configuration) on `problem` from `seed`.
+///
+/// # Errors
+/// A bad configuration or problem (see [`PsoConfig::validate`] and [`Problem`]).
+///
+/// # Complexity
+/// `n·(iterations + 1)` evaluations for basic PSO, `n·(2·iterations + 1)` for RCPSO, and
+/// `O(n·d·iterations)` other work; allocates only when the run starts and ends.
+pub fn pso<P, O>(
+    problem: &P,
+    config: &PsoConfig,
+    seed: u64,
+    observer: &mut O,
+) -> Result<Outcome, OptimizerError>
+where
+    P: Problem + ?Sized,
+    O: Observer + ?Sized,
+{
+    let mut swarm = ParticleSwarm::new(*config)?;
+    run(problem, &mut swarm, seed, observer)
+}
