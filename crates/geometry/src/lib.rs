@@ -11,7 +11,10 @@
 //!
 //! The crate does no file I/O and prints nothing: callers hand it text and get
 //! values or typed errors back.
-#![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used, clippy::panic))]
+#![cfg_attr(
+    not(test),
+    warn(clippy::unwrap_used, clippy::expect_used, clippy::panic)
+)]
 
 pub mod generate;
 pub mod grow;
@@ -21,7 +24,10 @@ pub mod polygon;
 pub mod predicates;
 
 pub use maklink::{Cell, Decomposition, Link, LinkEnd, LinkKind, Wall};
-pub use map::{LoadedMap, Map, MapError, MapErrorKind, MapOptions, MapSpec, Note, NoteKind, Obstacle, PinnedLink};
+pub use map::{
+    LoadedMap, Map, MapError, MapErrorKind, MapOptions, MapSpec, Note, NoteKind, Obstacle,
+    PinnedLink,
+};
 pub use polygon::{Bounds, Polygon};
 
 /// A point in the plane, in map units (the paper's metres).

@@ -76,8 +76,12 @@ pub struct Polygon {
 
 impl Polygon {
     /// A polygon from vertices in either winding; a clockwise ring is reversed.
+    ///
+    /// The winding is decided exactly, by the orientation at the lowest (then leftmost)
+    /// vertex, which is convex in a simple polygon; the shoelace sum can have the wrong
+    /// sign for slivers.
     pub fn new(mut vertices: Vec<Point>) -> Self {
-        if signed_area(&vertices) < 0.0 {
+        if winding(&vertices) == Orientation::Right {
             vertices.reverse();
         }
         Polygon { vertices }
@@ -170,6 +174,23 @@ impl Polygon {
     }
 }
 
+/// The exact winding of a simple ring: `Left` for counter-clockwise, `Right` for
+/// clockwise, `Collinear` for a degenerate ring.
+pub fn winding(ring: &[Point]) -> Orientation {
+    let n = ring.len();
+    let Some((i, _)) = ring
+        .iter()
+        .enumerate()
+        .min_by(|(_, a), (_, b)| a.y.total_cmp(&b.y).then(a.x.total_cmp(&b.x)))
+    else {
+        return Orientation::Collinear;
+    };
+    if n < 3 {
+        return Orientation::Collinear;
+    }
+    orient(ring[(i + n - 1) % n], ring[i], ring[(i + 1) % n])
+}
+
 /// Signed area of a ring (positive when counter-clockwise).
 pub fn signed_area(ring: &[Point]) -> f64 {
     let n = ring.len();
@@ -203,6 +224,20 @@ mod tests {
         assert_eq!(sq.area(), 4.0);
         assert!(sq.is_convex());
         assert!((0..4).all(|i| sq.is_convex_vertex(i)));
+    }
+
+    #[test]
+    fn winding_of_a_sliver_is_exact() {
+        // Collinear in decimal, not in binary: the shoelace sum is unreliable here.
+        let ring = vec![
+            Point::new(29.9, 274.11),
+            Point::new(22.46, 275.97),
+            Point::new(33.94, 273.1),
+        ];
+        let w = winding(&ring);
+        let p = Polygon::new(ring);
+        assert_ne!(w, Orientation::Collinear);
+        assert!(p.is_convex(), "a triangle in exact counter-clockwise order");
     }
 
     #[test]

@@ -57,7 +57,8 @@ pub fn segment_contact(a0: Point, a1: Point, b0: Point, b1: Point) -> SegmentCon
     let o3 = orient(b0, b1, a0);
     let o4 = orient(b0, b1, a1);
     use Orientation::{Collinear, Left, Right};
-    let straddles = |x: Orientation, y: Orientation| matches!((x, y), (Left, Right) | (Right, Left));
+    let straddles =
+        |x: Orientation, y: Orientation| matches!((x, y), (Left, Right) | (Right, Left));
     if straddles(o1, o2) && straddles(o3, o4) {
         return SegmentContact::Proper;
     }
@@ -92,9 +93,18 @@ mod tests {
 
     #[test]
     fn orientation_signs() {
-        assert_eq!(orient(p(0.0, 0.0), p(1.0, 0.0), p(0.0, 1.0)), Orientation::Left);
-        assert_eq!(orient(p(0.0, 0.0), p(1.0, 0.0), p(0.0, -1.0)), Orientation::Right);
-        assert_eq!(orient(p(0.0, 0.0), p(1.0, 1.0), p(3.0, 3.0)), Orientation::Collinear);
+        assert_eq!(
+            orient(p(0.0, 0.0), p(1.0, 0.0), p(0.0, 1.0)),
+            Orientation::Left
+        );
+        assert_eq!(
+            orient(p(0.0, 0.0), p(1.0, 0.0), p(0.0, -1.0)),
+            Orientation::Right
+        );
+        assert_eq!(
+            orient(p(0.0, 0.0), p(1.0, 1.0), p(3.0, 3.0)),
+            Orientation::Collinear
+        );
     }
 
     #[test]

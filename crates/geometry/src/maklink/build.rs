@@ -46,7 +46,14 @@ pub(crate) struct FreeSpace<'a> {
     edges: SegmentIndex,
     accepted: SegmentIndex,
     pub(crate) links: Vec<Link>,
+    /// How close (in map units) a generated link may pass to an obstacle vertex that is
+    /// not its end: a tiny fraction of the map's size. See [`FreeSpace::is_sliver`].
+    clearance: f64,
 }
+
+/// The sine of the smallest angle a generated link may make with an edge or link at its
+/// vertex end.
+const MIN_SINE: f64 = 1e-9;
 
 fn key(p: Point) -> (u64, u64) {
     // +0.0 and -0.0 are the same point.
@@ -73,7 +80,11 @@ impl<'a> FreeSpace<'a> {
                 segments.push((vs[i], vs[(i + 1) % n]));
             }
         }
-        let by_position = positions.iter().enumerate().map(|(g, &p)| (key(p), g)).collect();
+        let by_position = positions
+            .iter()
+            .enumerate()
+            .map(|(g, &p)| (key(p), g))
+            .collect();
         FreeSpace {
             bounds,
             obstacles,
@@ -85,6 +96,7 @@ impl<'a> FreeSpace<'a> {
             edges: SegmentIndex::new(segments, scale),
             accepted: SegmentIndex::new(Vec::new(), scale),
             links: Vec::new(),
+            clearance: scale.max(1.0) * 1e-10,
         }
     }
 
@@ -167,8 +179,9 @@ impl<'a> FreeSpace<'a> {
     }
 
     /// Whether the segment between two ends meets an obstacle anywhere but at its ends'
-    /// own vertices (which the sector tests cover).
-    fn first_obstacle_hit(&self, a: End, b: End) -> Option<usize> {
+    /// own vertices (which the sector tests cover), or passes closer than `clearance` to
+    /// a vertex of an edge that is not incident to its ends.
+    fn first_obstacle_hit(&self, a: End, b: End, clearance: f64) -> Option<usize> {
         let (pa, pb) = (self.point(a), self.point(b));
         let incident = |e: usize| {
             [a, b].iter().any(|end| match *end {
@@ -178,7 +191,12 @@ impl<'a> FreeSpace<'a> {
         };
         let mut hit = None;
         self.edges.for_each_near(pa, pb, |e, (c, d)| {
-            if incident(e) || segment_contact(pa, pb, c, d) == SegmentContact::Disjoint {
+            let clear = incident(e)
+                || (segment_contact(pa, pb, c, d) == SegmentContact::Disjoint
+                    && (clearance == 0.0
+                        || (distance_to_segment(c, pa, pb) > clearance
+                            && distance_to_segment(d, pa, pb) > clearance)));
+            if clear {
                 true
             } else {
                 hit = Some(self.owner[e]);
@@ -205,13 +223,39 @@ impl<'a> FreeSpace<'a> {
         hit
     }
 
+    /// Whether a generated candidate would make a sliver: at a vertex end it leaves at
+    /// an angle whose sine is below [`MIN_SINE`] from an obstacle edge or an accepted
+    /// link there. Such a link is valid in exact arithmetic (the exact tests let it
+    /// through) but its cell has next to no area and its midpoint rounds onto the
+    /// obstacle; typical causes are points that are collinear in decimal but not in
+    /// binary. Rejecting candidates keeps every other guarantee.
+    fn is_sliver(&self, a: End, b: End) -> bool {
+        let (pa, pb) = (self.point(a), self.point(b));
+        [(a, pb), (b, pa)].iter().any(|&(end, towards)| match end {
+            End::Vertex(g) => {
+                let v = self.positions[g];
+                let d = towards - v;
+                self.fans[g].rays().iter().any(|&r| {
+                    let e = r - v;
+                    d.dot(&e) > 0.0 && d.perp(&e).abs() <= MIN_SINE * d.norm() * e.norm()
+                })
+            }
+            End::Wall(..) => false,
+        })
+    }
+
     /// Checks a candidate link; on success returns the free sectors it splits at its
-    /// vertex ends.
-    fn check(&self, a: End, b: End) -> Result<[Option<(usize, usize)>; 2], Blocked> {
+    /// vertex ends. `clearance` as in [`FreeSpace::first_obstacle_hit`].
+    fn check(
+        &self,
+        a: End,
+        b: End,
+        clearance: f64,
+    ) -> Result<[Option<(usize, usize)>; 2], Blocked> {
         let (pa, pb) = (self.point(a), self.point(b));
         let sa = self.sector(a, pb)?;
         let sb = self.sector(b, pa)?;
-        if let Some(o) = self.first_obstacle_hit(a, b) {
+        if let Some(o) = self.first_obstacle_hit(a, b, clearance) {
             return Err(Blocked::Obstacle(o));
         }
         if let Some(l) = self.first_link_hit(pa, pb) {
@@ -247,11 +291,12 @@ impl<'a> FreeSpace<'a> {
             let to = self
                 .resolve(link.to)
                 .ok_or(fail(PinnedLinkProblem::LooseEnd { end: 1 }))?;
-            let along_one_wall = matches!((from, to), (End::Wall(w1, _), End::Wall(w2, _)) if w1 == w2);
+            let along_one_wall =
+                matches!((from, to), (End::Wall(w1, _), End::Wall(w2, _)) if w1 == w2);
             if link.from == link.to || along_one_wall {
                 return Err(fail(PinnedLinkProblem::Degenerate));
             }
-            let sectors = self.check(from, to).map_err(|blocked| match blocked {
+            let sectors = self.check(from, to, 0.0).map_err(|blocked| match blocked {
                 Blocked::Obstacle(obstacle) => fail(PinnedLinkProblem::CutsObstacle { obstacle }),
                 Blocked::Link(other) => fail(PinnedLinkProblem::Crosses { other }),
             })?;
@@ -303,8 +348,8 @@ impl<'a> FreeSpace<'a> {
             };
             let ends = [a, b];
             let was_needy = ends.map(|e| matches!(e, End::Vertex(g) if self.needs_link(g)));
-            if was_needy.iter().any(|&x| x) {
-                if let Ok(sectors) = self.check(a, b) {
+            if was_needy.iter().any(|&x| x) && !self.is_sliver(a, b) {
+                if let Ok(sectors) = self.check(a, b, self.clearance) {
                     let splits_reflex = sectors.iter().any(|s| {
                         s.is_some_and(|(g, i)| self.fans[g].sector_is_reflex(self.positions[g], i))
                     });
@@ -314,7 +359,11 @@ impl<'a> FreeSpace<'a> {
                             End::Wall(..) => LinkKind::Wall,
                             End::Vertex(_) => LinkKind::Obstacle,
                         };
-                        let sectors = if from == a { sectors } else { [sectors[1], sectors[0]] };
+                        let sectors = if from == a {
+                            sectors
+                        } else {
+                            [sectors[1], sectors[0]]
+                        };
                         self.insert(from, to, kind, sectors);
                         for (end, was) in ends.iter().zip(was_needy) {
                             if let End::Vertex(g) = *end {
@@ -340,6 +389,11 @@ impl<'a> FreeSpace<'a> {
     }
 
     /// Pushes the next vertex-vertex candidate of `g`'s nearest-first stream.
+    ///
+    /// Only directions inside a free sector of `g` larger than 180° are pushed. This
+    /// changes no outcome: sectors only ever split, so a skipped pair can never split
+    /// such a sector at `g`; if it is accepted, it is for the other end's sake, and that
+    /// end, still needing a link, streams the same pair with the same key.
     fn push_next<'t>(
         &self,
         heap: &mut BinaryHeap<Reverse<Candidate>>,
@@ -347,9 +401,17 @@ impl<'a> FreeSpace<'a> {
         stream: &mut impl Iterator<Item = &'t GeomWithData<[f64; 2], usize>>,
     ) {
         let (prev, next) = (self.prev(g), self.next(g));
+        let v = self.positions[g];
+        let fan = &self.fans[g];
         for item in stream {
             let h = item.data;
             if h == g || h == prev || h == next {
+                continue;
+            }
+            let in_reflex = fan
+                .sector_of(v, self.positions[h])
+                .is_some_and(|i| fan.sector_is_reflex(v, i));
+            if !in_reflex {
                 continue;
             }
             let d = nalgebra::distance(&self.positions[g], &self.positions[h]);
@@ -377,6 +439,13 @@ impl<'a> FreeSpace<'a> {
             _ => (a, b),
         }
     }
+}
+
+/// The distance from `p` to the segment `ab`.
+fn distance_to_segment(p: Point, a: Point, b: Point) -> f64 {
+    let ab = b - a;
+    let t = ((p - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0);
+    nalgebra::distance(&p, &(a + ab * t))
 }
 
 /// For touching segments: whether they only share an end, without overlapping.

@@ -65,6 +65,11 @@ impl Fan {
         }
     }
 
+    /// The rays: previous vertex, links counter-clockwise, next vertex.
+    pub(crate) fn rays(&self) -> &[Point] {
+        &self.rays
+    }
+
     /// The free sector strictly containing direction `v -> q`, if any.
     pub(crate) fn sector_of(&self, v: Point, q: Point) -> Option<usize> {
         self.rays

@@ -19,7 +19,10 @@ impl SegmentIndex {
     /// An index of `segments`; `scale` is the size of the world (for the margin).
     pub(crate) fn new(segments: Vec<(Point, Point)>, scale: f64) -> Self {
         let margin = scale.abs().max(1.0) * 1e-9;
-        let boxes: Vec<Aabb> = segments.iter().map(|&(a, b)| segment_box(a, b, margin)).collect();
+        let boxes: Vec<Aabb> = segments
+            .iter()
+            .map(|&(a, b)| segment_box(a, b, margin))
+            .collect();
         let bvh = Bvh::from_leaves(BvhBuildStrategy::Binned, &boxes);
         SegmentIndex {
             bvh,

@@ -178,7 +178,9 @@ pub enum MaklinkError {
     Pinned(#[from] PinnedLinkError),
     /// Candidates ran out while an obstacle vertex still had a free angle above 180°
     /// (a bug, or a map this rule cannot decompose).
-    #[error("obstacle {obstacle}, vertex {vertex}: no free link can split its free angle above 180°")]
+    #[error(
+        "obstacle {obstacle}, vertex {vertex}: no free link can split its free angle above 180°"
+    )]
     Unresolved {
         /// The obstacle's index.
         obstacle: usize,

@@ -19,7 +19,13 @@ fn paper_obstacles() -> Vec<Polygon> {
         poly(&[(115., 275.), (95., 214.), (123., 163.), (170., 245.)]),
         poly(&[(90., 106.), (90., 45.), (183., 45.), (183., 106.)]),
         poly(&[(238., 311.), (212., 248.), (274., 268.)]),
-        poly(&[(258., 205.), (234., 190.), (234., 111.), (296., 111.), (296., 137.)]),
+        poly(&[
+            (258., 205.),
+            (234., 190.),
+            (234., 111.),
+            (296., 111.),
+            (296., 137.),
+        ]),
         poly(&[(170., 170.), (190., 150.), (210., 170.)]),
     ]
 }
@@ -83,9 +89,15 @@ fn paper_map_gives_the_reference_25_links() {
     let d = decompose(&paper_bounds(), &paper_obstacles(), &paper_pinned()).unwrap();
     assert_eq!(d.links.len(), 25);
     for (link, pin) in d.links.iter().zip(paper_pinned()) {
-        assert_eq!((link.from, link.to, link.kind), (pin.from, pin.to, LinkKind::Pinned));
+        assert_eq!(
+            (link.from, link.to, link.kind),
+            (pin.from, pin.to, LinkKind::Pinned)
+        );
     }
-    let mut ours: Vec<_> = d.links[9..].iter().map(|l| unordered(l.from, l.to)).collect();
+    let mut ours: Vec<_> = d.links[9..]
+        .iter()
+        .map(|l| unordered(l.from, l.to))
+        .collect();
     let mut reference: Vec<_> = REFERENCE_OTHER_16
         .iter()
         .map(|&((a, b), (c, d))| unordered(pt(a, b), pt(c, d)))
@@ -131,11 +143,204 @@ fn check_invariants(d: &Decomposition) {
             sides[l] += 1;
         }
     }
-    assert!(sides.iter().all(|&s| s == 2), "each link bounds two cells: {sides:?}");
+    assert!(
+        sides.iter().all(|&s| s == 2),
+        "each link bounds two cells: {sides:?}"
+    );
     for l in &d.links {
         let m = l.midpoint();
         for o in &d.obstacles {
             assert_eq!(o.locate(m), Location::Outside);
+        }
+    }
+}
+
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+    use rcpso_geometry::predicates::{SegmentContact, segment_contact};
+
+    /// Random maps: star-shaped (so often concave) obstacles with integer coordinates,
+    /// one per cell of a jittered grid, which keeps them disjoint and inside the bounds.
+    /// Integer coordinates make collinear and axis-aligned coincidences common.
+    fn random_map() -> impl Strategy<Value = (Bounds, Vec<Polygon>)> {
+        (2usize..6, 2usize..6, 20u32..60).prop_flat_map(|(nx, ny, cell)| {
+            let shapes = proptest::collection::vec(
+                (
+                    any::<bool>(),
+                    proptest::collection::vec((0u32..1000, 3u32..=10), 3..9),
+                    (0u32..1000, 0u32..1000),
+                ),
+                nx * ny,
+            );
+            shapes.prop_map(move |shapes| {
+                let c = f64::from(cell);
+                let bounds = Bounds {
+                    min: pt(0.0, 0.0),
+                    max: pt(nx as f64 * c, ny as f64 * c),
+                };
+                let mut obstacles = Vec::new();
+                for (k, (present, rays, (jx, jy))) in shapes.into_iter().enumerate() {
+                    if !present {
+                        continue;
+                    }
+                    let (i, j) = ((k % nx) as f64, (k / nx) as f64);
+                    // Centre somewhere in the middle of the grid cell.
+                    let cx = (i * c + c * 0.4 + c * 0.2 * f64::from(jx) / 1000.0).round();
+                    let cy = (j * c + c * 0.4 + c * 0.2 * f64::from(jy) / 1000.0).round();
+                    let mut angles: Vec<(u32, u32)> = rays;
+                    angles.sort();
+                    angles.dedup_by_key(|a| a.0);
+                    let ring: Vec<Point> = angles
+                        .iter()
+                        .map(|&(a, r)| {
+                            let t = f64::from(a) / 1000.0 * std::f64::consts::TAU;
+                            let r = c * 0.035 * f64::from(r);
+                            pt((cx + r * t.cos()).round(), (cy + r * t.sin()).round())
+                        })
+                        .collect();
+                    if let Some(p) = clean(ring) {
+                        obstacles.push(p);
+                    }
+                }
+                (bounds, obstacles)
+            })
+        })
+    }
+
+    /// Drops repeated and collinear consecutive vertices; keeps simple, non-degenerate rings.
+    fn clean(mut ring: Vec<Point>) -> Option<Polygon> {
+        use rcpso_geometry::predicates::{Orientation, orient};
+        loop {
+            let n = ring.len();
+            if n < 3 {
+                return None;
+            }
+            let bad = (0..n).find(|&i| {
+                let (a, b, c) = (ring[(i + n - 1) % n], ring[i], ring[(i + 1) % n]);
+                a == b || orient(a, b, c) == Orientation::Collinear
+            });
+            match bad {
+                Some(i) => {
+                    ring.remove(i);
+                }
+                None => break,
+            }
+        }
+        let poly = Polygon::new(ring);
+        let edges: Vec<_> = poly.edges().collect();
+        let n = edges.len();
+        for i in 0..n {
+            for j in i + 1..n {
+                let adjacent = j == i + 1 || (i == 0 && j == n - 1);
+                let contact = segment_contact(edges[i].0, edges[i].1, edges[j].0, edges[j].1);
+                if !adjacent && contact != SegmentContact::Disjoint {
+                    return None;
+                }
+            }
+        }
+        Some(poly)
+    }
+
+    /// Every free angle at every obstacle vertex is at most 180°, computed independently
+    /// of the construction (with atan2 and a tolerance).
+    fn assert_no_reflex_free_angle(d: &Decomposition) {
+        for poly in &d.obstacles {
+            let vs = poly.vertices();
+            let n = vs.len();
+            for i in 0..n {
+                let v = vs[i];
+                let ang = |p: Point| (p.y - v.y).atan2(p.x - v.x);
+                let start = ang(vs[(i + n - 1) % n]);
+                let end = ang(vs[(i + 1) % n]);
+                let sweep = |a: f64| (a - start).rem_euclid(std::f64::consts::TAU);
+                let free = sweep(end);
+                let mut cuts: Vec<f64> = d
+                    .links
+                    .iter()
+                    .filter_map(|l| {
+                        if l.from == v {
+                            Some(l.to)
+                        } else if l.to == v {
+                            Some(l.from)
+                        } else {
+                            None
+                        }
+                    })
+                    .map(|p| sweep(ang(p)))
+                    .collect();
+                cuts.push(0.0);
+                cuts.push(free);
+                cuts.sort_by(f64::total_cmp);
+                for w in cuts.windows(2) {
+                    assert!(
+                        w[1] - w[0] <= std::f64::consts::PI + 1e-9,
+                        "vertex {v:?} keeps a free angle of {}°",
+                        (w[1] - w[0]).to_degrees()
+                    );
+                }
+            }
+        }
+    }
+
+    /// No link touches an obstacle except at its own ends; no two links cross.
+    fn assert_links_free_and_disjoint(d: &Decomposition) {
+        for (i, l) in d.links.iter().enumerate() {
+            for o in &d.obstacles {
+                assert_eq!(o.locate(l.midpoint()), Location::Outside, "link {i} inside");
+                for (a, b) in o.edges() {
+                    let at_end = [l.from, l.to].iter().any(|&e| e == a || e == b);
+                    let contact = segment_contact(l.from, l.to, a, b);
+                    if at_end {
+                        assert_ne!(contact, SegmentContact::Proper, "link {i} cuts an edge");
+                    } else {
+                        assert_eq!(contact, SegmentContact::Disjoint, "link {i} meets an edge");
+                    }
+                }
+            }
+            for (j, m) in d.links.iter().enumerate().skip(i + 1) {
+                let shared = [l.from, l.to].iter().any(|&e| e == m.from || e == m.to);
+                let contact = segment_contact(l.from, l.to, m.from, m.to);
+                if shared {
+                    assert_ne!(contact, SegmentContact::Proper);
+                } else {
+                    assert_eq!(contact, SegmentContact::Disjoint, "links {i} and {j} meet");
+                }
+            }
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig {
+            cases: std::env::var("PROPTEST_CASES").ok().and_then(|c| c.parse().ok()).unwrap_or(256),
+            ..ProptestConfig::default()
+        })]
+
+        #[test]
+        fn decomposition_invariants_on_generated_maps(
+            obstacles in 1usize..40,
+            seed in any::<u64>(),
+            concave_share in 0.0f64..=1.0,
+        ) {
+            use rcpso_geometry::generate::{GenerateOptions, generate};
+            use rcpso_geometry::map::MapOptions;
+            let options = GenerateOptions { obstacles, seed, concave_share, ..GenerateOptions::default() };
+            let spec = generate(&options).unwrap();
+            let map = rcpso_geometry::Map::from_spec(&spec, "generated", &MapOptions::default())
+                .unwrap()
+                .map;
+            let d = rcpso_geometry::maklink::maklink(&map).unwrap();
+            check_invariants(&d);
+            assert_links_free_and_disjoint(&d);
+            assert_no_reflex_free_angle(&d);
+        }
+
+        #[test]
+        fn decomposition_invariants_on_random_maps((bounds, obstacles) in random_map()) {
+            let d = decompose(&bounds, &obstacles, &[]).unwrap();
+            check_invariants(&d);
+            assert_links_free_and_disjoint(&d);
+            assert_no_reflex_free_angle(&d);
         }
     }
 }

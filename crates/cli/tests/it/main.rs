@@ -1,0 +1,133 @@
+//! End-to-end tests of the `rcpso` binary (one test binary for the crate).
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn rcpso(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_rcpso"))
+        .args(args)
+        .current_dir(workspace())
+        .output()
+        .expect("the binary runs")
+}
+
+fn workspace() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn temp_map(name: &str, text: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("rcpso-cli-tests-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+#[test]
+fn check_paper_map() {
+    let o = rcpso(&["check", "maps/paper.toml"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(out.contains("6 (0 merged from several), 23 vertices"), "{out}");
+    assert!(out.contains("pinned links: 9"), "{out}");
+}
+
+#[test]
+fn maklink_json_has_the_documented_shape() {
+    let o = rcpso(&["maklink", "maps/paper.toml", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let links = v["links"].as_array().unwrap();
+    assert_eq!(links.len(), 25);
+    assert_eq!(links[0]["from"], serde_json::json!([40.0, 288.0]));
+    assert_eq!(links[0]["to"], serde_json::json!([238.0, 311.0]));
+    assert_eq!(links[0]["kind"], "pinned");
+    let kinds: Vec<&str> = links.iter().map(|l| l["kind"].as_str().unwrap()).collect();
+    assert!(kinds.contains(&"wall") && kinds.contains(&"obstacle"));
+    assert_eq!(v["obstacles"].as_array().unwrap().len(), 6);
+    assert!(v["cells"].as_array().unwrap().len() > 10);
+    assert_eq!(v["cells"][0][0].as_array().unwrap().len(), 2);
+}
+
+#[test]
+fn maklink_svg_draws_every_link() {
+    let svg = std::env::temp_dir().join(format!("rcpso-cli-{}.svg", std::process::id()));
+    let o = rcpso(&["maklink", "maps/paper.toml", "--svg", svg.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.starts_with("<svg"));
+    assert_eq!(text.matches("<line").count(), 25, "one line per link");
+    assert_eq!(text.matches("<polygon").count(), 7, "bounds and six obstacles");
+}
+
+#[test]
+fn bad_input_exits_2_with_the_place() {
+    let path = temp_map(
+        "bad.toml",
+        "start = [1, 1]\ngoal = [9, 9]\n[bounds]\nmin = [0, 0]\nmax = [10, 10]\n\
+         [[obstacle]]\nvertices = [[2, 2], [4, 2], [3, 2]]\n",
+    );
+    let o = rcpso(&["check", path.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = stderr(&o);
+    assert!(err.contains("bad.toml"), "{err}");
+    assert!(err.contains("obstacle 0"), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+#[test]
+fn missing_file_exits_2() {
+    let o = rcpso(&["maklink", "no/such/map.toml"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("no/such/map.toml"));
+}
+
+#[test]
+fn garbage_never_panics() {
+    let inputs = [
+        "",
+        "start = ",
+        "start = [1, 2, 3]\n",
+        "start = [nan, 1]\ngoal = [1, 1]\n[bounds]\nmin = [0, 0]\nmax = [1, 1]\n",
+        "start = [1, 1]\ngoal = [2, 2]\n[bounds]\nmin = [5, 5]\nmax = [0, 0]\n",
+        "start = [1, 1]\ngoal = [9, 9]\n[bounds]\nmin = [0, 0]\nmax = [10, 10]\n\
+         [[pinned_link]]\nfrom = [3, 3]\nto = [4, 4]\n",
+        "\u{0}\u{1}\u{2}",
+    ];
+    for (i, text) in inputs.iter().enumerate() {
+        let path = temp_map(&format!("garbage-{i}.toml"), text);
+        for cmd in ["check", "maklink"] {
+            let o = rcpso(&[cmd, path.to_str().unwrap()]);
+            assert_eq!(o.status.code(), Some(2), "{cmd} on {text:?}: {}", stderr(&o));
+        }
+    }
+}
+
+#[test]
+fn generate_is_deterministic_and_valid() {
+    let a = rcpso(&["generate", "--obstacles", "30", "--seed", "5"]);
+    let b = rcpso(&["generate", "--obstacles", "30", "--seed", "5"]);
+    let c = rcpso(&["generate", "--obstacles", "30", "--seed", "6"]);
+    assert!(a.status.success(), "{}", stderr(&a));
+    assert_eq!(a.stdout, b.stdout);
+    assert_ne!(a.stdout, c.stdout);
+    let path = temp_map("generated.toml", &stdout(&a));
+    let o = rcpso(&["maklink", path.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+#[test]
+fn bad_arguments_exit_2() {
+    let o = rcpso(&["generate", "--obstacles", "many", "--seed", "1"]);
+    assert_eq!(o.status.code(), Some(2));
+    let o = rcpso(&["generate", "--obstacles", "3", "--seed", "1", "--concave-share", "2"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+}
