@@ -184,6 +184,16 @@ impl Acs {
         &self.config
     }
 
+    /// Best tour cost found so far (NaN before the first run).
+    pub fn best_cost(&self) -> f64 {
+        self.best_cost
+    }
+
+    /// The values of that tour (empty before the first run).
+    pub fn best_position(&self) -> &[f64] {
+        &self.best_position
+    }
+
     /// The initial pheromone τ0 of the last run.
     pub fn tau0(&self) -> f64 {
         self.tau0
@@ -444,11 +454,11 @@ impl<P: LegProblem + ?Sized> Solver<P> for Acs {
     }
 
     fn best_cost(&self) -> f64 {
-        self.best_cost
+        Acs::best_cost(self)
     }
 
     fn best_position(&self) -> &[f64] {
-        &self.best_position
+        Acs::best_position(self)
     }
 }
 
@@ -472,4 +482,96 @@ where
 {
     let mut colony = Acs::new(*config)?;
     run(problem, &mut colony, seed, observer)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::problem::Problem;
+
+    /// Legs |from - to| + a pull towards per-coordinate targets, ends at 0.
+    struct Chain(Vec<f64>);
+
+    impl Problem for Chain {
+        fn dimension(&self) -> usize {
+            self.0.len()
+        }
+        fn lower_bound(&self, _: usize) -> f64 {
+            0.0
+        }
+        fn upper_bound(&self, _: usize) -> f64 {
+            1.0
+        }
+        fn cost(&self, x: &[f64]) -> f64 {
+            self.sum_of_legs(x)
+        }
+    }
+
+    impl LegProblem for Chain {
+        fn leg_cost(&self, leg: usize, from: Option<f64>, to: Option<f64>) -> f64 {
+            let pull = to.map_or(0.0, |t| (t - self.0[leg]).abs() * 3.0);
+            (from.unwrap_or(0.0) - to.unwrap_or(0.0)).abs() + pull
+        }
+    }
+
+    /// Exhaustive optimum on the grid of `k` points.
+    fn brute(p: &Chain, k: usize) -> f64 {
+        let d = p.dimension();
+        let mut best = f64::INFINITY;
+        let mut idx = vec![0usize; d];
+        loop {
+            let x: Vec<f64> = idx.iter().map(|&m| m as f64 / (k - 1) as f64).collect();
+            best = best.min(p.cost(&x));
+            let mut j = 0;
+            while j < d {
+                idx[j] += 1;
+                if idx[j] < k {
+                    break;
+                }
+                idx[j] = 0;
+                j += 1;
+            }
+            if j == d {
+                return best;
+            }
+        }
+    }
+
+    #[test]
+    fn finds_the_grid_optimum_of_a_small_chain() {
+        let p = Chain(vec![0.3, 0.8, 0.1, 0.6]);
+        let exact = brute(&p, 6);
+        for pheromone in [Pheromone::Points, Pheromone::Legs] {
+            for local_search in [false, true] {
+                let config = AcsConfig {
+                    points: 6,
+                    iterations: 60,
+                    pheromone,
+                    local_search,
+                    ..AcsConfig::default()
+                };
+                let out = acs(&p, &config, 2, &mut ()).unwrap_or_else(|e| panic!("{e}"));
+                assert!((out.best_cost - exact).abs() < 1e-12, "{config:?}: {out:?}");
+                assert!((p.cost(&out.best_position) - out.best_cost).abs() < 1e-12);
+            }
+        }
+    }
+
+    #[test]
+    fn tau0_follows_dorigo_gambardella() {
+        let p = Chain(vec![0.5, 0.5]);
+        let mut colony = Acs::new(AcsConfig::default()).unwrap_or_else(|e| panic!("{e}"));
+        let mut rng = <ChaCha8Rng as rand::SeedableRng>::seed_from_u64(0);
+        let first = colony.init(&p, &mut rng).unwrap_or_else(|e| panic!("{e}"));
+        // Greedy: 0.5 (pull 0) then 0.5 then back to 0: legs 0.5, 0, 0.5.
+        assert!((first.mean - 1.0).abs() < 1e-12);
+        assert!((colony.tau0() - 1.0 / 3.0).abs() < 1e-12);
+        let fixed = AcsConfig {
+            tau0: Some(0.25),
+            ..AcsConfig::default()
+        };
+        let mut colony = Acs::new(fixed).unwrap_or_else(|e| panic!("{e}"));
+        colony.init(&p, &mut rng).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(colony.tau0(), 0.25);
+    }
 }

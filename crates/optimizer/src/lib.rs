@@ -1,5 +1,123 @@
 //! Particle swarm optimization (generic PSO, RCPSO, basic PSO) and an Ant Colony System
 //! baseline, over box-bounded problems.
+//!
+//! This crate knows nothing of geometry: a [`Problem`] is a dimension, per-coordinate
+//! bounds and a cost; a [`LegProblem`] is a problem whose cost is a sum of legs between
+//! consecutive coordinates (what ACS needs for its heuristic). The planning crates make
+//! corridors (the path length through free links at parameters `p`) into such problems.
+//!
+//! # Architecture (argmin style)
+//! - a *problem* ([`Problem`], [`LegProblem`], or the ready-made [`FnProblem`]);
+//! - *solvers* holding their state and buffers: [`ParticleSwarm`] (configured by a
+//!   [`PsoConfig`]: [`PsoConfig::rcpso`] or [`PsoConfig::basic`]) and [`Acs`]
+//!   ([`AcsConfig`]), both implementing [`Solver`];
+//! - the *executor* [`run`], which seeds one `ChaCha8Rng` from a `u64`, calls the solver
+//!   once per iteration and shows every iteration to an *observer* ([`Observer`]: `()`,
+//!   any closure, or [`Trace`], which records the convergence curve, the swarm's mean and
+//!   standard deviation, the evaluations and the paper's E and D);
+//! - the one-call shortcuts [`pso`] and [`acs`].
+//!
+//! ```
+//! use rcpso_optimizer::{FnProblem, PsoConfig, Trace, pso};
+//! let problem = FnProblem::new(vec![0.0; 2], vec![1.0; 2], |x: &[f64]| {
+//!     (x[0] - 0.3).powi(2) + (x[1] - 0.7).powi(2)
+//! })?;
+//! let mut trace = Trace::default();
+//! let outcome = pso(&problem, &PsoConfig::rcpso(), 42, &mut trace)?;
+//! assert_eq!(trace.best.len(), 200);
+//! assert!(outcome.best_cost < 1e-9);
+//! # Ok::<(), rcpso_optimizer::OptimizerError>(())
+//! ```
+//!
+//! # Eq. 1 and the paper's settings
+//! `v ← ω·v + c1·r1·(pbest − x) + c2·r2·(gbest − x)`, `x ← x + v`, with 60 particles,
+//! 200 iterations, c1 = c2 = 0.2 and ω from an [`Inertia`] schedule: constant 0.28 (ω1),
+//! linear (Eq. 10 exactly as printed, so ω *grows*) or exponential (Eq. 11). Details the
+//! paper leaves open, and what we chose:
+//! - r1 and r2 are drawn per particle and per coordinate (the usual reading, and what the
+//!   widely used Python library the speed target compares with does), each from 16 random
+//!   bits (65,536 levels). 53-bit draws would quadruple the random bytes, which would then
+//!   cost more than the evaluations; the search only sees r through c·r.
+//! - initial positions are uniform in the bounds ("random coding"); initial velocities
+//!   are such that `x + v` is uniform too (SPSO 2011);
+//! - the optional velocity limit is a fraction of each coordinate's range;
+//! - the iteration counter t of Eq. 10 and 11 runs from 1 to iter_max, as in the paper's
+//!   flowchart;
+//! - the paper's E and D (Eq. 6, 7) are the running mean and population standard
+//!   deviation of `L_1..L_t`, with `L_i` the best length so far at iteration `i` (the value
+//!   the convergence figures plot).
+//!
+//! ## ω_min and ω_max (our assumption)
+//! The paper gives no ω_min or ω_max for Eq. 10 and 11. We use [`inertia::DEFAULT_W_MIN`]
+//! = 0.1 and [`inertia::DEFAULT_W_MAX`] = 0.9 (settable in [`Inertia::Linear`] and
+//! [`Inertia::Exponential`]): 0.9 is Shi and Eberhart's classic upper weight, the range
+//! brackets the paper's ω1 = 0.28, and on the nine-link corridor it brings every one of 30
+//! seeds to the exact optimum with both schedules (so do 0.2–0.4 and 0.1–0.5; the classic
+//! 0.4–0.9 leaves one exponential seed at 439.036).
+//!
+//! # RCPSO
+//! Each iteration: every personal best is crossed with a partner and the child replaces
+//! it only if it is strictly better; then Eq. 1; a coordinate that leaves its bounds is
+//! re-sampled uniformly inside them (Eq. 9 with the lower bound added:
+//! `x = lower + (upper − lower)·rand`, velocity kept); then personal and global bests are
+//! updated. Basic PSO is the same without the crossover, with positions clamped to the
+//! bounds (velocity kept).
+//!
+//! ## The crossover (our choice)
+//! The paper names "the crossover operator of genetic algorithm" and nothing more. We use
+//! **BLX-α with α = 1 (Eshelman & Schaffer 1993), crossing each personal best with the
+//! global best** ([`Crossover::default`]); child coordinates beyond a bound are put on the
+//! bound. Why:
+//! - with c1 = c2 = 0.2 and ω = 0.28 the swarm collapses onto the global best within
+//!   about 25 iterations (the paper's basic PSO "premature" convergence); after that only
+//!   the crossover moves. BLX-α samples around the segment from a personal best to the
+//!   global best, wider than the segment, so its step shrinks as the personal bests close
+//!   in on the best but does not collapse before them: a self-adapting local search
+//!   around the global best. Operators that stay between the parents (whole arithmetic,
+//!   uniform gene exchange) contract and stall;
+//! - putting out-of-bounds children on the bound lets personal bests reach the optimum's
+//!   active bounds exactly (the nine-link optimum has p4 = 0, p7 = p8 = 1), which
+//!   re-sampling alone never does;
+//! - measured over seeds 0..30 on the nine-link corridor, median (max) of the best
+//!   length: arithmetic/gbest 464.98 (479.55), arithmetic/random pbest 468.27, uniform/gbest
+//!   452.02, uniform/random pbest 455.44, BLX-0.5/gbest 441.43 (453.72), BLX-0.7/gbest
+//!   439.0155 (442.38), **BLX-1/gbest 439.0011 (439.0011: every seed at the exact
+//!   optimum)**, BLX-1/random pbest 442.82, BLX-1.5 and BLX-2/gbest 439.0011 (slower in
+//!   the first 50 iterations), BLX-2/random pbest 439.13. The `report_choices` test in
+//!   `tests/it/report.rs` prints this table.
+//!
+//! [`CrossoverOperator`] and [`CrossoverPartner`] keep the alternatives selectable.
+//!
+//! # ACS
+//! Dorigo & Gambardella's Ant Colony System (1997) on the grid Tan et al. use for MAKLINK
+//! corridors: coordinate `j` offers [`AcsConfig::points`] = 11 evenly spaced values
+//! (p = 0, 0.1, ..., 1); an ant picks one value per coordinate in order, by the
+//! pseudo-random proportional rule (with probability q0 the most attractive `τ·η^β`,
+//! otherwise a draw proportional to it), with η = 1 / leg cost; every step applies the
+//! local update `τ ← (1 − ρ)τ + ρ·τ0`; after each iteration the best tour so far gets
+//! `τ ← (1 − α)τ + α / L_best`. Parameters (D&G's names and values): m = 10 ants, α = 0.1
+//! (global decay), β = 2, ρ = 0.1 (local decay), q0 = 0.9, τ0 = 1 / ((dimension + 1) ·
+//! L_greedy) with L_greedy the tour that always takes the cheapest next leg; 200
+//! iterations. Our choices, all settable in [`AcsConfig`]:
+//! - pheromone on the points ([`Pheromone::Points`]: an ant choosing a point on each link,
+//!   the trail marks points) rather than on the pairs of consecutive points
+//!   ([`Pheromone::Legs`], D&G's TSP graph): with trails on pairs, an ant that leaves the
+//!   best tour at one coordinate finds no trail at the next;
+//! - every ant's tour is improved by a local search that moves one coordinate one grid
+//!   step while that helps ([`AcsConfig::local_search`]), as D&G's ACS-3-opt improves
+//!   every ant's tour by 3-opt. Over seeds 0..30 on the nine-link corridor, the grid
+//!   optimum 440.2328 is the best of run in 30/30 seeds with it, 7/30 without it (points)
+//!   and 5/30 without it on D&G's graph (legs): plain ACS with D&G's parameters stalls one
+//!   or two grid steps away (median 440.32 and 443.72);
+//! - legs shorter than a millionth of the mean leg count as that much in η (consecutive
+//!   links that share an endpoint make zero-length legs).
+//!
+//! # Reproducibility
+//! Every random number of a run comes from `ChaCha8Rng::seed_from_u64(seed)`, drawn in a
+//! fixed order, so a seed gives bit-identical results in any thread; many seeds can run
+//! in parallel (for example with rayon's `into_par_iter`), each exactly as it would
+//! sequentially. Nothing allocates inside the iteration loop: solvers size their buffers
+//! in [`Solver::init`] and reuse them across runs.
 #![cfg_attr(
     not(test),
     warn(clippy::unwrap_used, clippy::expect_used, clippy::panic)

@@ -248,6 +248,16 @@ impl ParticleSwarm {
         &self.pb
     }
 
+    /// Best cost found so far (NaN before the first run).
+    pub fn best_cost(&self) -> f64 {
+        self.gb_cost
+    }
+
+    /// Where it was found (empty before the first run).
+    pub fn best_position(&self) -> &[f64] {
+        &self.gb
+    }
+
     /// Sets the global best to the best personal best (ties: lowest index).
     fn refresh_global_best(&mut self) {
         let mut best = 0;
@@ -473,11 +483,11 @@ impl<P: Problem + ?Sized> Solver<P> for ParticleSwarm {
     }
 
     fn best_cost(&self) -> f64 {
-        self.gb_cost
+        ParticleSwarm::best_cost(self)
     }
 
     fn best_position(&self) -> &[f64] {
-        &self.gb
+        ParticleSwarm::best_position(self)
     }
 }
 
@@ -502,4 +512,85 @@ where
 {
     let mut swarm = ParticleSwarm::new(*config)?;
     run(problem, &mut swarm, seed, observer)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::problem::FnProblem;
+
+    fn sphere(d: usize) -> FnProblem<impl Fn(&[f64]) -> f64> {
+        FnProblem::new(vec![-3.0; d], vec![5.0; d], |x: &[f64]| {
+            x.iter().map(|v| (v - 1.0) * (v - 1.0)).sum::<f64>()
+        })
+        .unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    #[test]
+    fn rcpso_solves_a_shifted_sphere() {
+        let out =
+            pso(&sphere(5), &PsoConfig::rcpso(), 11, &mut ()).unwrap_or_else(|e| panic!("{e}"));
+        assert!(out.best_cost < 1e-8, "{out:?}");
+        assert!(out.best_position.iter().all(|x| (x - 1.0).abs() < 1e-4));
+    }
+
+    #[test]
+    fn every_operator_and_partner_improves_on_the_start() {
+        let p = sphere(4);
+        for operator in [
+            CrossoverOperator::Arithmetic,
+            CrossoverOperator::Uniform,
+            CrossoverOperator::Blend { alpha: 0.5 },
+        ] {
+            for partner in [
+                CrossoverPartner::GlobalBest,
+                CrossoverPartner::RandomPersonalBest,
+            ] {
+                let config = PsoConfig {
+                    iterations: 50,
+                    crossover: Some(Crossover { operator, partner }),
+                    ..PsoConfig::rcpso()
+                };
+                let mut swarm = ParticleSwarm::new(config).unwrap_or_else(|e| panic!("{e}"));
+                let mut rng = <ChaCha8Rng as rand::SeedableRng>::seed_from_u64(4);
+                Solver::<FnProblem<_>>::init(&mut swarm, &p, &mut rng)
+                    .unwrap_or_else(|e| panic!("{e}"));
+                let start = swarm.best_cost();
+                for t in 1..=50 {
+                    let step = swarm.next_iter(&p, t, &mut rng);
+                    assert_eq!(step.evaluations, 120);
+                    assert!(
+                        swarm
+                            .personal_bests()
+                            .iter()
+                            .all(|x| (-3.0..=5.0).contains(x))
+                    );
+                }
+                let end = swarm.best_cost();
+                assert!(
+                    end < start && end < 0.05,
+                    "{operator:?} {partner:?}: {start} -> {end}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn clamp_and_better() {
+        assert_eq!(clamp(-1.0, 0.0, 1.0), 0.0);
+        assert_eq!(clamp(2.0, 0.0, 1.0), 1.0);
+        assert_eq!(clamp(0.25, 0.0, 1.0), 0.25);
+        assert!(better(1.0, 2.0) && !better(2.0, 1.0) && !better(1.0, 1.0));
+        assert!(better(1.0, f64::NAN) && !better(f64::NAN, 1.0) && !better(f64::NAN, f64::NAN));
+        assert!(unit16(0) > 0.0 && unit16(u16::MAX) < 1.0);
+    }
+
+    #[test]
+    fn configs_serialize() {
+        fn is_serde<T: Serialize + for<'de> Deserialize<'de>>() {}
+        is_serde::<PsoConfig>();
+        is_serde::<Outcome>();
+        is_serde::<crate::observer::Trace>();
+        is_serde::<crate::acs::AcsConfig>();
+    }
 }

@@ -1,6 +1,10 @@
 //! Integration tests of rcpso-optimizer (one test binary for the crate).
 
 mod corridor;
+mod determinism;
+mod errors;
+mod observers;
+mod properties;
 mod published;
 mod report;
 mod statistics;

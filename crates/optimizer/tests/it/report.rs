@@ -5,7 +5,9 @@
 
 use crate::corridor::{Corridor, GRID_OPTIMUM};
 use crate::statistics::{Summary, acs_bests, pso_bests};
-use rcpso_optimizer::{AcsConfig, Inertia, Pheromone, PsoConfig};
+use rcpso_optimizer::{
+    AcsConfig, Crossover, CrossoverOperator, CrossoverPartner, Inertia, Pheromone, PsoConfig,
+};
 
 #[test]
 #[ignore = "prints statistics; slow in debug builds"]
@@ -59,5 +61,55 @@ fn report() {
             "| {label} | - | {:.4} | {:.4} | {:.4} | {:.4} | grid optimum in {hits}/30 |",
             s.median, s.mean, s.min, s.max
         );
+    }
+}
+
+#[test]
+#[ignore = "prints statistics; slow in debug builds"]
+fn report_choices() {
+    let corridor = Corridor::paper();
+    use CrossoverOperator::{Arithmetic, Blend, Uniform};
+    use CrossoverPartner::{GlobalBest, RandomPersonalBest};
+    println!("| crossover | partner | median | mean | min | max |");
+    for operator in [
+        Arithmetic,
+        Uniform,
+        Blend { alpha: 0.5 },
+        Blend { alpha: 0.7 },
+        Blend { alpha: 1.0 },
+        Blend { alpha: 1.5 },
+        Blend { alpha: 2.0 },
+    ] {
+        for partner in [GlobalBest, RandomPersonalBest] {
+            let config = PsoConfig {
+                crossover: Some(Crossover { operator, partner }),
+                ..PsoConfig::rcpso()
+            };
+            let s = Summary::of(pso_bests(&corridor, &config));
+            println!(
+                "| {operator:?} | {partner:?} | {:.4} | {:.4} | {:.4} | {:.4} |",
+                s.median, s.mean, s.min, s.max
+            );
+        }
+    }
+    println!("| schedule | w_min | w_max | median | mean | min | max |");
+    for (w_min, w_max) in [(0.1, 0.9), (0.4, 0.9), (0.2, 0.4), (0.1, 0.5)] {
+        for linear in [true, false] {
+            let inertia = if linear {
+                Inertia::Linear { w_min, w_max }
+            } else {
+                Inertia::Exponential { w_min, w_max }
+            };
+            let config = PsoConfig {
+                inertia,
+                ..PsoConfig::rcpso()
+            };
+            let s = Summary::of(pso_bests(&corridor, &config));
+            let name = if linear { "linear" } else { "exponential" };
+            println!(
+                "| {name} | {w_min} | {w_max} | {:.4} | {:.4} | {:.4} | {:.4} |",
+                s.median, s.mean, s.min, s.max
+            );
+        }
     }
 }

@@ -1,0 +1,81 @@
+//! What observers see: one entry per iteration, monotone best, the paper's E and D.
+
+use crate::corridor::Corridor;
+use rcpso_optimizer::{AcsConfig, Iteration, PsoConfig, Trace, acs, pso};
+
+fn mean_std(xs: &[f64]) -> (f64, f64) {
+    let n = xs.len() as f64;
+    let mean = xs.iter().sum::<f64>() / n;
+    let var = xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n;
+    (mean, var.sqrt())
+}
+
+fn check_trace(trace: &Trace, iterations: usize, best_cost: f64) {
+    assert_eq!(trace.best.len(), iterations);
+    assert_eq!(trace.e.len(), iterations);
+    assert_eq!(trace.d.len(), iterations);
+    assert_eq!(trace.mean.len(), iterations);
+    assert_eq!(trace.std.len(), iterations);
+    assert!(
+        trace.best.windows(2).all(|w| w[1] <= w[0]),
+        "best increased"
+    );
+    assert_eq!(trace.best.last().copied(), Some(best_cost));
+    // Eq. 6 and 7 over the best-so-far curve, recomputed from scratch.
+    for t in 1..=iterations {
+        let (e, d) = mean_std(&trace.best[..t]);
+        assert!((trace.e[t - 1] - e).abs() <= 1e-9 * e.abs(), "E at {t}");
+        assert!((trace.d[t - 1] - d).abs() <= 1e-6, "D at {t}");
+    }
+    // The population's mean is never below its best member, hence never below the best.
+    for (m, b) in trace.mean.iter().zip(&trace.best) {
+        assert!(*m >= *b - 1e-9);
+    }
+}
+
+#[test]
+fn pso_traces_have_one_entry_per_iteration_and_count_evaluations() {
+    let corridor = Corridor::paper();
+    for (config, per_iteration) in [(PsoConfig::basic(), 60), (PsoConfig::rcpso(), 120)] {
+        let mut trace = Trace::with_capacity(config.iterations);
+        let outcome = pso(&corridor, &config, 3, &mut trace).unwrap_or_else(|e| panic!("{e}"));
+        check_trace(&trace, 200, outcome.best_cost);
+        assert_eq!(outcome.iterations, 200);
+        // 60 initial evaluations, then 60 (basic) or 120 (crossover children + moves).
+        assert_eq!(outcome.evaluations, 60 + 200 * per_iteration);
+        assert_eq!(trace.evaluations[0], 60 + per_iteration);
+        assert_eq!(trace.e.last().copied(), Some(outcome.e));
+        assert_eq!(trace.d.last().copied(), Some(outcome.d));
+        // The best position's cost is the best cost.
+        assert_eq!(
+            rcpso_optimizer::Problem::cost(&corridor, &outcome.best_position),
+            outcome.best_cost
+        );
+    }
+}
+
+#[test]
+fn acs_trace_and_grid_positions() {
+    let corridor = Corridor::paper();
+    let config = AcsConfig::default();
+    let mut trace = Trace::default();
+    let outcome = acs(&corridor, &config, 9, &mut trace).unwrap_or_else(|e| panic!("{e}"));
+    check_trace(&trace, config.iterations, outcome.best_cost);
+    // Positions are grid points, and the tour cost is the problem's cost there.
+    for p in &outcome.best_position {
+        assert!(((p * 10.0).round() - p * 10.0).abs() < 1e-12, "{p}");
+    }
+    let cost = rcpso_optimizer::Problem::cost(&corridor, &outcome.best_position);
+    assert!((cost - outcome.best_cost).abs() < 1e-9);
+}
+
+#[test]
+fn closures_are_observers() {
+    let corridor = Corridor::paper();
+    let mut config = PsoConfig::rcpso();
+    config.iterations = 25;
+    let mut seen = Vec::new();
+    let mut observer = |it: &Iteration<'_>| seen.push((it.iteration, it.best_position.len()));
+    pso(&corridor, &config, 1, &mut observer).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(seen, (1..=25).map(|t| (t, 9)).collect::<Vec<_>>());
+}
