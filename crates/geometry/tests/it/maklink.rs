@@ -344,3 +344,16 @@ mod properties {
         }
     }
 }
+
+#[test]
+fn maps_paper_toml_gives_the_same_25_links() {
+    use rcpso_geometry::map::MapOptions;
+    let text = include_str!("../../../../maps/paper.toml");
+    let map = rcpso_geometry::Map::from_toml_str(text, "maps/paper.toml", &MapOptions::default())
+        .unwrap()
+        .map;
+    let from_file = rcpso_geometry::maklink::maklink(&map).unwrap();
+    let by_hand = decompose(&paper_bounds(), &paper_obstacles(), &paper_pinned()).unwrap();
+    assert_eq!(from_file.links, by_hand.links);
+    assert_eq!(from_file.cells, by_hand.cells);
+}
