@@ -2,7 +2,9 @@
 
 use std::path::PathBuf;
 
-use crate::Failure;
+use std::fmt::Write as _;
+
+use crate::{Failure, emit};
 
 /// Validate a map file and print a summary.
 #[derive(clap::Args)]
@@ -15,23 +17,26 @@ pub(crate) fn run(args: Args) -> Result<(), Failure> {
     let map = super::load_map(&args.map)?;
     let vertices: usize = map.obstacles.iter().map(|o| o.polygon.len()).sum();
     let merged = map.obstacles.iter().filter(|o| o.sources.len() > 1).count();
-    println!("{}: ok", args.map.display());
+    let mut out = String::new();
+    writeln!(out, "{}: ok", args.map.display())?;
     if let Some(name) = &map.name {
-        println!("  name:         {name}");
+        writeln!(out, "  name:         {name}")?;
     }
-    println!(
+    writeln!(
+        out,
         "  bounds:       [{}, {}] x [{}, {}]",
         map.bounds.min.x, map.bounds.max.x, map.bounds.min.y, map.bounds.max.y
-    );
-    println!("  start:        ({}, {})", map.start.x, map.start.y);
-    println!("  goal:         ({}, {})", map.goal.x, map.goal.y);
-    println!("  robot radius: {}", map.robot_radius);
-    println!(
+    )?;
+    writeln!(out, "  start:        ({}, {})", map.start.x, map.start.y)?;
+    writeln!(out, "  goal:         ({}, {})", map.goal.x, map.goal.y)?;
+    writeln!(out, "  robot radius: {}", map.robot_radius)?;
+    writeln!(
+        out,
         "  obstacles:    {} ({} merged from several), {} vertices",
         map.obstacles.len(),
         merged,
         vertices
-    );
-    println!("  pinned links: {}", map.pinned_links.len());
-    Ok(())
+    )?;
+    writeln!(out, "  pinned links: {}", map.pinned_links.len())?;
+    emit(&out)
 }

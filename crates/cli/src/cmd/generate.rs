@@ -2,7 +2,7 @@
 
 use rcpso_geometry::generate::{GenerateOptions, generate_toml};
 
-use crate::{Failure, bad_input};
+use crate::{Failure, bad_input, emit};
 
 /// Print a random valid map (convex and concave obstacles) as TOML on stdout;
 /// the same seed gives the same map.
@@ -29,6 +29,5 @@ pub(crate) fn run(args: Args) -> Result<(), Failure> {
         size: args.size,
         concave_share: args.concave_share,
     };
-    print!("{}", generate_toml(&options).map_err(bad_input)?);
-    Ok(())
+    emit(&generate_toml(&options).map_err(bad_input)?)
 }

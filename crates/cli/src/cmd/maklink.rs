@@ -4,8 +4,10 @@ use std::path::PathBuf;
 
 use rcpso_experiments::figure::MapFigure;
 
-use crate::Failure;
+use std::fmt::Write as _;
+
 use crate::output::DecompositionJson;
+use crate::{Failure, emit};
 
 /// Build the MAKLINK decomposition of a map: free links and convex cells.
 #[derive(clap::Args)]
@@ -33,10 +35,13 @@ pub(crate) fn run(args: Args) -> Result<(), Failure> {
         let figure = MapFigure::new(&d, map.start, map.goal).title(title);
         super::write_file(svg, &figure.to_svg())?;
     }
+    let mut out = String::new();
     if args.json {
-        println!("{}", serde_json::to_string(&DecompositionJson::new(&d))?);
+        out = serde_json::to_string(&DecompositionJson::new(&d))?;
+        out.push('\n');
     } else {
-        println!(
+        writeln!(
+            out,
             "{}: {} free links ({} pinned, {} obstacle, {} wall), {} cells",
             args.map.display(),
             d.links.len(),
@@ -44,9 +49,10 @@ pub(crate) fn run(args: Args) -> Result<(), Failure> {
             count(&d, rcpso_geometry::LinkKind::Obstacle),
             count(&d, rcpso_geometry::LinkKind::Wall),
             d.cells.len()
-        );
+        )?;
         for (i, l) in d.links.iter().enumerate() {
-            println!(
+            writeln!(
+                out,
                 "  {:>3} {:<8} ({}, {}) -> ({}, {})",
                 i + 1,
                 kind_name(l.kind),
@@ -54,10 +60,10 @@ pub(crate) fn run(args: Args) -> Result<(), Failure> {
                 l.from.y,
                 l.to.x,
                 l.to.y
-            );
+            )?;
         }
     }
-    Ok(())
+    emit(&out)
 }
 
 fn count(d: &rcpso_geometry::Decomposition, kind: rcpso_geometry::LinkKind) -> usize {

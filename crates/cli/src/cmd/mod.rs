@@ -21,7 +21,7 @@ pub(crate) fn load_map(path: &Path) -> Result<Map, Failure> {
         Map::from_toml_str(&text, &path.display().to_string(), &MapOptions::default())
             .map_err(bad_input)?;
     for note in notes {
-        eprintln!("rcpso: note: {note}");
+        eprintln!("rcpso: {note}");
     }
     Ok(map)
 }

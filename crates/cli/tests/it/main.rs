@@ -36,7 +36,10 @@ fn check_paper_map() {
     let o = rcpso(&["check", "maps/paper.toml"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let out = stdout(&o);
-    assert!(out.contains("6 (0 merged from several), 23 vertices"), "{out}");
+    assert!(
+        out.contains("6 (0 merged from several), 23 vertices"),
+        "{out}"
+    );
     assert!(out.contains("pinned links: 9"), "{out}");
 }
 
@@ -65,7 +68,11 @@ fn maklink_svg_draws_every_link() {
     let text = std::fs::read_to_string(&svg).unwrap();
     assert!(text.starts_with("<svg"));
     assert_eq!(text.matches("<line").count(), 25, "one line per link");
-    assert_eq!(text.matches("<polygon").count(), 7, "bounds and six obstacles");
+    assert_eq!(
+        text.matches("<polygon").count(),
+        7,
+        "bounds and six obstacles"
+    );
 }
 
 #[test]
@@ -106,7 +113,12 @@ fn garbage_never_panics() {
         let path = temp_map(&format!("garbage-{i}.toml"), text);
         for cmd in ["check", "maklink"] {
             let o = rcpso(&[cmd, path.to_str().unwrap()]);
-            assert_eq!(o.status.code(), Some(2), "{cmd} on {text:?}: {}", stderr(&o));
+            assert_eq!(
+                o.status.code(),
+                Some(2),
+                "{cmd} on {text:?}: {}",
+                stderr(&o)
+            );
         }
     }
 }
@@ -128,6 +140,14 @@ fn generate_is_deterministic_and_valid() {
 fn bad_arguments_exit_2() {
     let o = rcpso(&["generate", "--obstacles", "many", "--seed", "1"]);
     assert_eq!(o.status.code(), Some(2));
-    let o = rcpso(&["generate", "--obstacles", "3", "--seed", "1", "--concave-share", "2"]);
+    let o = rcpso(&[
+        "generate",
+        "--obstacles",
+        "3",
+        "--seed",
+        "1",
+        "--concave-share",
+        "2",
+    ]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
 }
