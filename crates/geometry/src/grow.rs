@@ -18,17 +18,18 @@
 //!
 //! * A convex obstacle gets its offset polygon directly (the convex hull of the fans'
 //!   outer vertices), with no boolean operation.
-//! * A concave one gets the union of the pieces above through `i_overlay`. That library
-//!   snaps to a fixed-point grid, so the pieces are grown by `r` plus four grid steps
-//!   (a few 10⁻⁹ of the obstacle's size) and containment still holds; such an
-//!   obstacle's grown vertices are grid points.
+//! * A concave one gets the union of the pieces above through `i_overlay`, taken as the
+//!   positive-winding region of one *raw offset ring* (edges moved out, fans at convex
+//!   vertices, a detour through the vertex at reflex ones), whose winding number counts
+//!   the pieces around a point. That library snaps to a fixed-point grid, so the ring
+//!   is built with `r` plus 64 grid steps (about 10⁻⁷ of the obstacle's extent) and
+//!   containment still holds; such an obstacle's grown vertices are grid points.
 //!
 //! Both ways also add a rounding margin of about 10⁻¹² of the coordinates' size to `r`,
 //! which covers the `f64` rounding of the construction. The result contains the exact
 //! `P ⊕ D`.
 
 use crate::map::overlay::{self, UnionError};
-use crate::map::ring::clean_ring;
 use crate::predicates::{Orientation, orient};
 use crate::{Point, Polygon, Vector};
 
@@ -54,13 +55,17 @@ impl GrowOptions {
         self.arc_segments.max(2)
     }
 
-    /// The largest distance from the obstacle to a point of its grown polygon, for
-    /// radius `r`: `r / cos(π / (2 · segments))`, plus the small margins described in
-    /// the [module docs](self) (covered here by a relative `1e-9` and `1e-9` of
-    /// `scale`, the obstacle's coordinate magnitude).
+    /// An upper bound on the distance from the obstacle to any point of its grown
+    /// polygon, for radius `r`, where `scale` is the largest coordinate magnitude of
+    /// the obstacle: `r / cos(π / (2 · segments))` (a corner turning by `θ` gets
+    /// `m = ceil(segments · θ / π)` tangent segments, whose corners lie at
+    /// `r / cos(θ / 2m) ≤ r / cos(π / 2 · segments)`), plus the margins of the
+    /// [module docs](self): the rounding margin and, for concave obstacles, the boolean
+    /// library's grid (64 grid steps of `2⁻²⁸` of the obstacle's extent or less, and
+    /// as much again for its snapping), bounded together by `2e-6 · (scale + r)`.
     pub fn max_distance(&self, r: f64, scale: f64) -> f64 {
         let half = std::f64::consts::PI / (2.0 * self.segments() as f64);
-        r / half.cos() * (1.0 + 1e-9) + 1e-9 * scale.abs()
+        r / half.cos() * (1.0 + 1e-9) + 2e-6 * (scale.abs() + r)
     }
 }
 
@@ -114,15 +119,20 @@ pub fn grow(polygon: &Polygon, r: f64, options: &GrowOptions) -> Result<Grown, G
         });
     }
     // Concave: union of the pieces, with a margin for the boolean library's grid.
+    // A region that surely holds the union's input (pieces reach at most
+    // r_eff / cos(π/4) < 2 r_eff out), for the grid step of the boolean library.
     let b = polygon.bounds();
-    let reach = 2.0 * r + 1.0;
+    let (w, h) = b.size();
+    let reach = 2.0 * r + 1e-3 * w.max(h);
     let region = crate::Bounds {
         min: Point::new(b.min.x - reach, b.min.y - reach),
         max: Point::new(b.max.x + reach, b.max.y + reach),
     };
-    let r_eff = r_round + overlay::snap_margin(&region) * 2.0;
-    let pieces = pieces(v, r_eff, options.segments());
-    let u = overlay::union(&pieces, None)?;
+    let r_eff = r_round + overlay::snap_margin(&region);
+    let ring = raw_offset_ring(v, r_eff, options.segments());
+    // A pinch (the grown boundary touching itself at a point) gets a tiny square.
+    let bridge = 256.0 * overlay::grid_step(&region);
+    let u = overlay::union(&[ring], Some(bridge))?;
     let filled_holes = u.holes.into_iter().map(Polygon::new).collect();
     Ok(Grown {
         polygon: Polygon::new(u.outer),
@@ -205,36 +215,31 @@ pub(crate) fn convex_hull(mut pts: Vec<Point>) -> Vec<Point> {
     hull
 }
 
-/// The pieces whose union is the grown concave polygon: the polygon, the outward edge
-/// rectangles and the fans at convex vertices, each counter-clockwise.
-fn pieces(v: &[Point], r: f64, segments: usize) -> Vec<Vec<Point>> {
+/// The raw offset ring of a counter-clockwise ring: every edge moved out by `r`,
+/// joined by the circumscribed fan at a convex vertex and by a detour through the
+/// vertex itself at a reflex one. As a chain it is the sum of the boundaries of the
+/// polygon, its outward edge rectangles and its convex-vertex fans (the shared sides
+/// cancel), so its winding number at a point counts the pieces that contain it: the
+/// points of positive winding are exactly their union. It crosses itself near reflex
+/// vertices and wherever the grown obstacle overlaps itself; the boolean library
+/// resolves that.
+fn raw_offset_ring(v: &[Point], r: f64, segments: usize) -> Vec<Point> {
     let n = v.len();
     let normals: Vec<Vector> = (0..n).map(|i| normal(v[i], v[(i + 1) % n])).collect();
-    let mut out = Vec::with_capacity(2 * n + 1);
-    out.push(v.to_vec());
-    for i in 0..n {
-        let a = v[i];
-        let b = v[(i + 1) % n];
-        let o = normals[i] * r;
-        // Counter-clockwise: the outward normal points to the right of a -> b.
-        out.push(vec![a, a + o, b + o, b]);
-    }
+    let mut out = Vec::with_capacity(4 * n);
     for i in 0..n {
         let prev = v[(i + n - 1) % n];
         let next = v[(i + 1) % n];
-        if orient(prev, v[i], next) != Orientation::Left {
-            continue;
-        }
         let n0 = normals[(i + n - 1) % n];
         let n1 = normals[i];
-        let mut ring = vec![v[i], v[i] + n0 * r];
-        fan(v[i], n0, n1, r, segments, &mut ring);
-        ring.push(v[i] + n1 * r);
-        // The fan is convex; drop points that rounding put on a line.
-        let cleaned = clean_ring(&ring);
-        let ring: Vec<Point> = cleaned.kept.iter().map(|&k| ring[k]).collect();
-        if ring.len() >= 3 {
-            out.push(ring);
+        if orient(prev, v[i], next) == Orientation::Left {
+            // The fan's first and last corners lie on the two offset edges' lines, so
+            // the edges' own ends at this vertex (v + r·n0, v + r·n1) are not needed.
+            fan(v[i], n0, n1, r, segments, &mut out);
+        } else {
+            out.push(v[i] + n0 * r);
+            out.push(v[i]);
+            out.push(v[i] + n1 * r);
         }
     }
     out

@@ -41,11 +41,12 @@
 //! 5. Merge obstacles that overlap or touch (candidates from an R-tree of bounding
 //!    boxes, decided by exact segment tests); only the groups that meet go through the
 //!    polygon boolean library (`i_overlay`), so other obstacles keep their input
-//!    coordinates exactly. Where two obstacles only touch or cross, a tiny square (64 of
-//!    the library's grid steps, about 10⁻⁷ of the group's size) is laid over each
-//!    contact point first, so that the union is one simple polygon rather than two
-//!    pieces pinched at a point. Holes of a union (free space enclosed by merged
-//!    obstacles) are filled, with a note.
+//!    coordinates exactly. Where the union of a group would come out pinched (two
+//!    obstacles meeting at a point) or, through the library's fixed-point grid, in
+//!    separate pieces, a tiny square (256 grid steps, about 10⁻⁶ of the group's size)
+//!    is laid over each such point first, so that the result is one simple polygon.
+//!    Holes of a union (free space enclosed by merged obstacles) are filled, with a
+//!    note.
 //! 6. Refuse a start or goal outside the bounds, inside or on an obstacle, or inside a
 //!    filled hole.
 //! 7. Check the pinned links ([`crate::maklink::validate_pinned_links`]) against the

@@ -54,11 +54,11 @@ impl Groups {
     }
 }
 
-/// The half-size of the squares laid over contact points: 64 grid steps of the
-/// boolean library for this group.
+/// The half-size of the squares laid over contact points: 256 grid steps of the
+/// boolean library for this group (well above its snapping radius).
 fn bridge_size(rings: &[Vec<Point>]) -> f64 {
     match rings_bounds(rings.iter().map(Vec::as_slice)) {
-        Some(b) => 64.0 * overlay::grid_step(&b).max(f64::MIN_POSITIVE),
+        Some(b) => 256.0 * overlay::grid_step(&b).max(f64::MIN_POSITIVE),
         None => 0.0,
     }
 }

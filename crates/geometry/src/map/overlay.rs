@@ -75,9 +75,12 @@ pub(crate) fn grid_step(b: &Bounds) -> f64 {
     adapter_for(b).map(|a| a.inv_scale()).unwrap_or(0.0)
 }
 
-/// A safe containment margin for a union of rings inside `b`: four grid steps.
+/// A safe containment margin for a union of rings inside `b`: 64 grid steps. The
+/// library snaps intersections to grid points and, while it keeps finding new ones,
+/// widens its snapping radius (by √2 per round, from one step); 64 steps leave room for
+/// a dozen rounds.
 pub(crate) fn snap_margin(b: &Bounds) -> f64 {
-    4.0 * grid_step(b)
+    64.0 * grid_step(b)
 }
 
 /// The union of counter-clockwise rings (non-zero fill), as one simple ring with its

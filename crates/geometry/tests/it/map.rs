@@ -851,6 +851,27 @@ fn big_obstacle_validates_fast() {
         took < Duration::from_secs(if cfg!(debug_assertions) { 5 } else { 1 }),
         "{took:?}"
     );
+    // Grown by a radius: a concave obstacle, so one union through the boolean
+    // library (slow in debug builds: a smaller one there).
+    let n = if cfg!(debug_assertions) {
+        2_000
+    } else {
+        20_000
+    };
+    let smooth: Vec<Point> = (0..n)
+        .map(|i| {
+            let t = i as f64 / n as f64 * std::f64::consts::TAU;
+            let rr = 80.0 * (1.0 + 0.1 * (50.0 * t).sin());
+            pt(100.0 + rr * t.cos(), 100.0 + rr * t.sin())
+        })
+        .collect();
+    let mut grown_spec = big_spec(smooth);
+    grown_spec.robot_radius = 1.0;
+    let t = Instant::now();
+    let grown = Map::from_spec(&grown_spec, "big", &MapOptions::default()).unwrap();
+    let took = t.elapsed();
+    assert!(!grown.map.obstacles[0].polygon.is_convex());
+    assert!(took < Duration::from_secs(3), "{took:?}");
     // And a self-intersecting one is found as fast.
     let mut ring = wavy_ring(20_000, 100.0, 100.0, 80.0);
     ring.swap(5_000, 15_000);
