@@ -15,7 +15,7 @@
 //!   once per iteration and shows every iteration to an *observer* ([`Observer`]: `()`,
 //!   any closure, or [`Trace`], which records the convergence curve, the swarm's mean and
 //!   standard deviation, the evaluations and the paper's E and D);
-//! - the one-call shortcuts [`pso`] and [`acs`].
+//! - the one-call shortcuts [`pso()`] and [`acs()`].
 //!
 //! ```
 //! use rcpso_optimizer::{FnProblem, PsoConfig, Trace, pso};

@@ -42,13 +42,16 @@ pub trait Problem {
 /// A problem whose cost is a sum of legs joining consecutive coordinates, with fixed ends
 /// before the first and after the last coordinate:
 ///
-/// `cost(x) = leg_cost(0, None, Some(x[0])) + Σ_{i=1}^{n-1} leg_cost(i, Some(x[i-1]), Some(x[i]))
-/// + leg_cost(n, Some(x[n-1]), None)`, with `n = dimension()`.
+/// ```text
+/// cost(x) = leg_cost(0, None, Some(x[0]))
+///         + Σ_{i = 1..n-1} leg_cost(i, Some(x[i-1]), Some(x[i]))
+///         + leg_cost(n, Some(x[n-1]), None)          with n = dimension()
+/// ```
 ///
 /// `None` stands for the fixed end (the start for leg 0, the goal for leg `n`). Leg costs
 /// should be non-negative. [`Problem::cost`] must agree with this sum (up to floating-point
 /// rounding); [`LegProblem::sum_of_legs`] computes it for implementations that have no
-/// faster way. The Ant Colony System ([`crate::acs`]) needs this structure for its
+/// faster way. The Ant Colony System ([`crate::acs()`]) needs this structure for its
 /// heuristic (the reciprocal of a leg's cost).
 pub trait LegProblem: Problem {
     /// The cost of leg `leg` (`0..=dimension()`) from `from` to `to`; `from` is `None`

@@ -200,6 +200,12 @@ pub struct ParticleSwarm {
     pb_cost: Vec<f64>,
     gb: Vec<f64>,
     gb_cost: f64,
+    /// `gb`, `vmax`, `lower` and `upper` repeated once per particle, so that Eq. 1 runs as
+    /// one flat loop over all coordinates of the swarm.
+    gb_rows: Vec<f64>,
+    vmax_rows: Vec<f64>,
+    lower_rows: Vec<f64>,
+    upper_rows: Vec<f64>,
     child: Vec<f64>,
     child_cost: Vec<f64>,
     r: Vec<u16>,
@@ -227,6 +233,10 @@ impl ParticleSwarm {
             pb_cost: Vec::new(),
             gb: Vec::new(),
             gb_cost: f64::NAN,
+            gb_rows: Vec::new(),
+            vmax_rows: Vec::new(),
+            lower_rows: Vec::new(),
+            upper_rows: Vec::new(),
             child: Vec::new(),
             child_cost: Vec::new(),
             r: Vec::new(),
@@ -269,6 +279,9 @@ impl ParticleSwarm {
         self.gb_cost = self.pb_cost[best];
         self.gb
             .copy_from_slice(&self.pb[best * self.d..(best + 1) * self.d]);
+        for row in self.gb_rows.chunks_exact_mut(self.d) {
+            row.copy_from_slice(&self.gb);
+        }
     }
 
     /// Crosses every personal best with its partner; children that are better replace it.
@@ -351,41 +364,33 @@ impl ParticleSwarm {
         let (c1, c2) = (self.config.c1, self.config.c2);
         rng.fill(&mut self.r[..]);
         let (r1s, r2s) = self.r.split_at(self.n * d);
-        let rows = self
+        let coords = self
             .x
-            .chunks_exact_mut(d)
-            .zip(self.v.chunks_exact_mut(d))
-            .zip(self.pb.chunks_exact(d))
-            .zip(r1s.chunks_exact(d).zip(r2s.chunks_exact(d)));
-        for (((x, v), pb), (r1, r2)) in rows {
-            let coords = x
-                .iter_mut()
-                .zip(v.iter_mut())
-                .zip(pb.iter().zip(&self.gb))
-                .zip(r1.iter().zip(r2))
-                .zip(&self.vmax);
-            for ((((xj, vj), (&p, &g)), (&a, &b)), &vm) in coords {
-                let vel = w * *vj + c1 * unit16(a) * (p - *xj) + c2 * unit16(b) * (g - *xj);
-                let vel = clamp(vel, -vm, vm);
-                *vj = vel;
-                *xj += vel;
-            }
+            .iter_mut()
+            .zip(self.v.iter_mut())
+            .zip(self.pb.iter().zip(&self.gb_rows))
+            .zip(r1s.iter().zip(r2s))
+            .zip(&self.vmax_rows);
+        for ((((xj, vj), (&p, &g)), (&a, &b)), &vm) in coords {
+            let vel = w * *vj + c1 * unit16(a) * (p - *xj) + c2 * unit16(b) * (g - *xj);
+            let vel = clamp(vel, -vm, vm);
+            *vj = vel;
+            *xj += vel;
         }
-        let bounds = || self.lower.iter().zip(&self.upper);
+        let coords = self
+            .x
+            .iter_mut()
+            .zip(self.lower_rows.iter().zip(&self.upper_rows));
         match self.config.boundary {
             Boundary::Clamp => {
-                for x in self.x.chunks_exact_mut(d) {
-                    for (xj, (&lo, &hi)) in x.iter_mut().zip(bounds()) {
-                        *xj = clamp(*xj, lo, hi);
-                    }
+                for (xj, (&lo, &hi)) in coords {
+                    *xj = clamp(*xj, lo, hi);
                 }
             }
             Boundary::Resample => {
-                for x in self.x.chunks_exact_mut(d) {
-                    for (xj, (&lo, &hi)) in x.iter_mut().zip(bounds()) {
-                        if *xj < lo || *xj > hi {
-                            *xj = lo + (hi - lo) * rng.random::<f64>();
-                        }
+                for (xj, (&lo, &hi)) in coords {
+                    if *xj < lo || *xj > hi {
+                        *xj = lo + (hi - lo) * rng.random::<f64>();
                     }
                 }
             }
@@ -430,6 +435,18 @@ impl<P: Problem + ?Sized> Solver<P> for ParticleSwarm {
         }
         self.gb.clear();
         self.gb.resize(d, 0.0);
+        self.gb_rows.clear();
+        self.gb_rows.resize(n * d, 0.0);
+        for (rows, single) in [
+            (&mut self.vmax_rows, &self.vmax),
+            (&mut self.lower_rows, &self.lower),
+            (&mut self.upper_rows, &self.upper),
+        ] {
+            rows.clear();
+            for _ in 0..n {
+                rows.extend_from_slice(single);
+            }
+        }
         self.r.clear();
         self.r.resize(2 * n * d, 0);
         // Random coding: uniform positions; velocities such that x + v is uniform too
