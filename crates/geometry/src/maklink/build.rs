@@ -322,7 +322,7 @@ impl<'a> FreeSpace<'a> {
         let mut streams: Vec<_> = (0..n).map(|_| None).collect();
         let mut heap = BinaryHeap::new();
         let mut needy = 0usize;
-        for g in 0..n {
+        for (g, slot) in streams.iter_mut().enumerate() {
             if !self.needs_link(g) {
                 continue;
             }
@@ -336,7 +336,7 @@ impl<'a> FreeSpace<'a> {
             }
             let mut stream = tree.nearest_neighbor_iter(&[p.x, p.y]);
             self.push_next(&mut heap, g, &mut stream);
-            streams[g] = Some(stream);
+            *slot = Some(stream);
         }
         while needy > 0 {
             let Some(Reverse(cand)) = heap.pop() else {
@@ -346,46 +346,52 @@ impl<'a> FreeSpace<'a> {
                 Kind::Wall(g, wall, foot) => (End::Vertex(g), End::Wall(wall, foot), None),
                 Kind::Pair(g, h) => (End::Vertex(g), End::Vertex(h), Some(g)),
             };
-            let ends = [a, b];
-            let was_needy = ends.map(|e| matches!(e, End::Vertex(g) if self.needs_link(g)));
-            if was_needy.iter().any(|&x| x) && !self.is_sliver(a, b) {
-                if let Ok(sectors) = self.check(a, b, self.clearance) {
-                    let splits_reflex = sectors.iter().any(|s| {
-                        s.is_some_and(|(g, i)| self.fans[g].sector_is_reflex(self.positions[g], i))
-                    });
-                    if splits_reflex {
-                        let (from, to) = self.orient_generated(a, b);
-                        let kind = match b {
-                            End::Wall(..) => LinkKind::Wall,
-                            End::Vertex(_) => LinkKind::Obstacle,
-                        };
-                        let sectors = if from == a {
-                            sectors
-                        } else {
-                            [sectors[1], sectors[0]]
-                        };
-                        self.insert(from, to, kind, sectors);
-                        for (end, was) in ends.iter().zip(was_needy) {
-                            if let End::Vertex(g) = *end {
-                                if was && !self.needs_link(g) {
-                                    needy -= 1;
-                                }
-                            }
-                        }
-                    }
-                }
-            }
+            needy -= self.try_accept(a, b);
             if let Some(g) = source {
-                if self.needs_link(g) {
-                    if let Some(stream) = streams[g].as_mut() {
-                        self.push_next(&mut heap, g, stream);
-                    }
-                } else {
+                if !self.needs_link(g) {
                     streams[g] = None;
+                } else if let Some(stream) = streams[g].as_mut() {
+                    self.push_next(&mut heap, g, stream);
                 }
             }
         }
         (0..n).filter(|&g| self.needs_link(g)).collect()
+    }
+
+    /// Accepts the generated candidate `a - b` if it is free, crosses no accepted link,
+    /// makes no sliver and splits a free sector larger than 180° at a vertex end.
+    /// Returns how many vertices no longer need a link thanks to it.
+    fn try_accept(&mut self, a: End, b: End) -> usize {
+        let ends = [a, b];
+        let was_needy = ends.map(|e| matches!(e, End::Vertex(g) if self.needs_link(g)));
+        if !was_needy.contains(&true) || self.is_sliver(a, b) {
+            return 0;
+        }
+        let Ok(sectors) = self.check(a, b, self.clearance) else {
+            return 0;
+        };
+        let splits_reflex = sectors
+            .iter()
+            .flatten()
+            .any(|&(g, i)| self.fans[g].sector_is_reflex(self.positions[g], i));
+        if !splits_reflex {
+            return 0;
+        }
+        let (from, to) = self.orient_generated(a, b);
+        let kind = match b {
+            End::Wall(..) => LinkKind::Wall,
+            End::Vertex(_) => LinkKind::Obstacle,
+        };
+        let sectors = if from == a {
+            sectors
+        } else {
+            [sectors[1], sectors[0]]
+        };
+        self.insert(from, to, kind, sectors);
+        ends.iter()
+            .zip(was_needy)
+            .filter(|&(end, was)| was && matches!(*end, End::Vertex(g) if !self.needs_link(g)))
+            .count()
     }
 
     /// Pushes the next vertex-vertex candidate of `g`'s nearest-first stream.
