@@ -539,8 +539,13 @@ fn grown_part(grown: &bool) -> &'static str {
 
 fn obstacle_note(problem: &PinnedLinkProblem, sources: &[usize]) -> String {
     match problem {
-        PinnedLinkProblem::CutsObstacle { .. } if !sources.is_empty() => {
-            format!(" (the map's obstacle made from file {})", Sources(sources))
+        PinnedLinkProblem::CutsObstacle { obstacle }
+            if !sources.is_empty() && sources != [*obstacle] =>
+        {
+            format!(
+                " (of the map's merged obstacles; in the file: {})",
+                Sources(sources)
+            )
         }
         _ => String::new(),
     }

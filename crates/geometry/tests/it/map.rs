@@ -505,6 +505,33 @@ fn refuses_start_or_goal_in_filled_hole() {
     );
 }
 
+#[test]
+fn refuses_start_in_pocket_closed_by_growing() {
+    // A C-shaped frame whose mouth (2 wide) closes when grown by 1.2; the room inside
+    // stays free space, enclosed.
+    let c = "[[4, 4], [12, 4], [12, 12], [4, 12], [4, 9], [5, 9], [5, 11], [11, 11], [11, 5], [5, 5], [5, 7], [4, 7]]";
+    let head = format!(
+        "robot_radius = 1.2\n{}",
+        HEAD.replace("start = [1, 1]", "start = [8, 8]")
+    );
+    let e = refuse(&with_obstacles(&head, &[c]));
+    assert!(
+        matches!(&e.kind, MapErrorKind::PointInHole { point: Endpoint::Start, obstacle: 0, sources, .. } if sources == &vec![0]),
+        "{e}"
+    );
+    names(
+        &e,
+        2,
+        &["start [8, 8] lies in free space enclosed by obstacle 0"],
+    );
+    // Elsewhere the same map loads, with a note.
+    let head = format!("robot_radius = 1.2\n{HEAD}");
+    let loaded = ok(&with_obstacles(&head, &[c]));
+    assert!(
+        matches!(&loaded.notes[..], [n] if matches!(n.kind, NoteKind::HolesFilled { holes: 1, .. }))
+    );
+}
+
 // ---------------------------------------------------------------------------------
 // Refusals: pinned links.
 
