@@ -27,6 +27,8 @@ enum Command {
     Maklink(cmd::maklink::Args),
     /// Print a random valid map (TOML) on stdout.
     Generate(cmd::generate::Args),
+    /// Plan a path: Dijkstra on the network graph, then optimize the corridor.
+    Plan(cmd::plan::Args),
 }
 
 /// An error with the exit status it calls for.
@@ -67,6 +69,7 @@ fn main() -> ExitCode {
         Command::Check(args) => cmd::check::run(args),
         Command::Maklink(args) => cmd::maklink::run(args),
         Command::Generate(args) => cmd::generate::run(args),
+        Command::Plan(args) => cmd::plan::run(args),
     });
     match result {
         Ok(Ok(())) => ExitCode::SUCCESS,

@@ -1,7 +1,20 @@
-//! Scenarios, records and figures for reproducing the RCPSO paper's experiments.
+//! Scenarios, records and figures for planning runs and for reproducing the RCPSO
+//! paper's experiments.
 //!
-//! The experiments issue fills in scenarios and records; [`figure`] draws maps with their
-//! MAKLINK links and paths as SVG text (the paper's Figs. 1, 2 and 4), for the command
-//! line and `cargo xtask reproduce` to write.
+//! - [`plan`]: one planning run (Dijkstra corridor or the global one, then an optimizer)
+//!   and its [`plan::PlanRecord`];
+//! - [`problem`]: a corridor as an optimizer problem;
+//! - [`figure`]: maps with their links and paths as SVG text (the paper's Figs. 1, 2, 4).
+//!
+//! Nothing here writes files or prints: the command line and `cargo xtask` do.
+#![cfg_attr(
+    not(test),
+    warn(clippy::unwrap_used, clippy::expect_used, clippy::panic)
+)]
 
+pub mod error;
 pub mod figure;
+pub mod plan;
+pub mod problem;
+
+pub use error::ExperimentError;

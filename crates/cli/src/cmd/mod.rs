@@ -3,6 +3,7 @@
 pub(crate) mod check;
 pub(crate) mod generate;
 pub(crate) mod maklink;
+pub(crate) mod plan;
 
 use std::path::Path;
 

@@ -151,3 +151,125 @@ fn bad_arguments_exit_2() {
     ]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
 }
+
+#[test]
+fn plan_json_reproduces_the_paper_numbers() {
+    let o = rcpso(&[
+        "plan",
+        "maps/paper.toml",
+        "--optimizer",
+        "exact",
+        "--json",
+        "--global",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["map"], "paper");
+    assert_eq!(v["corridor"], "dijkstra");
+    assert_eq!(v["optimizer"], "exact");
+    let dijkstra = v["dijkstra"]["length"].as_f64().unwrap();
+    assert!((dijkstra - 507.6919).abs() < 1e-3, "{dijkstra}");
+    assert_eq!(v["dijkstra"]["links"].as_array().unwrap().len(), 9);
+    let exact = v["result"]["length"].as_f64().unwrap();
+    assert!((exact - 439.0011).abs() < 5e-4, "{exact}");
+    let points = v["result"]["points"].as_array().unwrap();
+    assert_eq!(points[0], serde_json::json!([15.0, 335.0]));
+    assert_eq!(points[points.len() - 1], serde_json::json!([315.0, 35.0]));
+    assert_eq!(v["result"]["p"].as_array().unwrap().len(), 9);
+    let global = v["global"]["length"].as_f64().unwrap();
+    assert!((global - 437.7698).abs() < 5e-4, "{global}");
+}
+
+#[test]
+fn plan_with_each_optimizer_reports_convergence_and_statistics() {
+    for optimizer in ["rcpso", "pso", "acs"] {
+        let o = rcpso(&[
+            "plan",
+            "maps/paper.toml",
+            "--optimizer",
+            optimizer,
+            "--seed",
+            "3",
+            "--iterations",
+            "40",
+            "--json",
+        ]);
+        assert!(o.status.success(), "{optimizer}: {}", stderr(&o));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        assert_eq!(
+            v["convergence"].as_array().unwrap().len(),
+            40,
+            "{optimizer}"
+        );
+        assert_eq!(v["statistics"]["E"].as_array().unwrap().len(), 40);
+        assert_eq!(v["statistics"]["D"].as_array().unwrap().len(), 40);
+        assert!(v["result"]["evaluations"].as_u64().unwrap() > 0);
+        let length = v["result"]["length"].as_f64().unwrap();
+        let optimum = v["corridor_optimum"].as_f64().unwrap();
+        assert!(
+            length >= optimum - 1e-9 && length < 507.7,
+            "{optimizer}: {length}"
+        );
+    }
+}
+
+#[test]
+fn plan_is_deterministic_for_a_seed() {
+    let run = || {
+        let o = rcpso(&["plan", "maps/paper.toml", "--seed", "11", "--json"]);
+        let mut v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        v["result"]["elapsed_ms"] = serde_json::Value::Null;
+        v
+    };
+    assert_eq!(run(), run());
+}
+
+#[test]
+fn plan_global_corridor_reaches_the_global_optimum() {
+    let o = rcpso(&[
+        "plan",
+        "maps/paper.toml",
+        "--corridor",
+        "global",
+        "--optimizer",
+        "exact",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let length = v["result"]["length"].as_f64().unwrap();
+    assert!((length - 437.7698).abs() < 5e-4, "{length}");
+}
+
+#[test]
+fn plan_unreachable_goal_exits_2() {
+    // A goal boxed in by a ring of four obstacles that touch: they merge and the hole is
+    // filled, so the goal is inside an obstacle; a goal in a pocket that the walls close
+    // is the other way to be unreachable.
+    let path = temp_map(
+        "unreachable.toml",
+        "start = [1, 1]\ngoal = [5, 5]\n[bounds]\nmin = [0, 0]\nmax = [10, 10]\n\
+         [[obstacle]]\nvertices = [[3, 3], [7, 3], [7, 4], [3, 4]]\n\
+         [[obstacle]]\nvertices = [[3, 6], [7, 6], [7, 7], [3, 7]]\n\
+         [[obstacle]]\nvertices = [[3, 4], [4, 4], [4, 6], [3, 6]]\n\
+         [[obstacle]]\nvertices = [[6, 4], [7, 4], [7, 6], [6, 6]]\n",
+    );
+    let o = rcpso(&["plan", path.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(!stderr(&o).contains("panicked"));
+}
+
+#[test]
+fn plan_bad_settings_exit_2() {
+    let o = rcpso(&["plan", "maps/paper.toml", "--particles", "0"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let o = rcpso(&[
+        "plan",
+        "maps/paper.toml",
+        "--inertia",
+        "exponential",
+        "--w-min",
+        "0",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+}

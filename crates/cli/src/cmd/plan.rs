@@ -1,0 +1,213 @@
+//! `rcpso plan MAP [--corridor dijkstra|global] [--optimizer rcpso|pso|acs|exact] ...`.
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use clap::ValueEnum;
+use rcpso_experiments::ExperimentError;
+use rcpso_experiments::figure::{MapFigure, Stroke};
+use rcpso_experiments::plan::{Algorithm, CorridorChoice, PlanRecord, PlanSettings, plan};
+use rcpso_optimizer::Inertia;
+use rcpso_optimizer::inertia::{DEFAULT_W_MAX, DEFAULT_W_MIN, PAPER_W};
+
+use crate::{Failure, bad_input, emit};
+
+#[derive(Clone, Copy, ValueEnum)]
+enum CorridorArg {
+    /// The links of the Dijkstra path on the network graph (the paper's).
+    Dijkstra,
+    /// The links crossed by the global shortest path.
+    Global,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum OptimizerArg {
+    /// Random coding PSO (the paper's).
+    Rcpso,
+    /// Basic PSO.
+    Pso,
+    /// Ant Colony System on the 0.1 grid.
+    Acs,
+    /// The exact corridor optimum.
+    Exact,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum InertiaArg {
+    /// ω = --w (the paper's ω1 = 0.28).
+    Constant,
+    /// Eq. 10: ω_min + (ω_max − ω_min) t / iter_max.
+    Linear,
+    /// Eq. 11: ω_min (ω_max / ω_min)^(1 / (1 + 10 t / iter_max)).
+    Exponential,
+}
+
+/// Plan a path: Dijkstra on the network graph, then optimize the corridor.
+/// Defaults are the paper's settings.
+#[derive(clap::Args)]
+pub(crate) struct Args {
+    /// The map file (TOML).
+    map: PathBuf,
+    /// Which corridor to optimize.
+    #[arg(long, value_enum, default_value = "dijkstra")]
+    corridor: CorridorArg,
+    /// Which optimizer.
+    #[arg(long, value_enum, default_value = "rcpso")]
+    optimizer: OptimizerArg,
+    /// Seed of the optimizer's random generator.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Swarm size (PSO) or number of ants (ACS; default 10).
+    #[arg(long)]
+    particles: Option<usize>,
+    /// Iterations.
+    #[arg(long, default_value_t = 200)]
+    iterations: usize,
+    /// Cognitive coefficient c1.
+    #[arg(long, default_value_t = 0.2)]
+    c1: f64,
+    /// Social coefficient c2.
+    #[arg(long, default_value_t = 0.2)]
+    c2: f64,
+    /// Inertia schedule.
+    #[arg(long, value_enum, default_value = "constant")]
+    inertia: InertiaArg,
+    /// Constant inertia weight.
+    #[arg(long, default_value_t = PAPER_W)]
+    w: f64,
+    /// ω_min of the linear and exponential schedules (our assumption; the paper gives none).
+    #[arg(long, default_value_t = DEFAULT_W_MIN)]
+    w_min: f64,
+    /// ω_max of the linear and exponential schedules (our assumption; the paper gives none).
+    #[arg(long, default_value_t = DEFAULT_W_MAX)]
+    w_max: f64,
+    /// Also compute the global shortest path (always done with --corridor global).
+    #[arg(long)]
+    global: bool,
+    /// Print the result as JSON on stdout.
+    #[arg(long)]
+    json: bool,
+    /// Draw map, links, Dijkstra path (dashed), result (solid) and global path into FILE
+    /// (the paper's Fig. 4).
+    #[arg(long, value_name = "FILE")]
+    svg: Option<PathBuf>,
+}
+
+impl Args {
+    fn settings(&self) -> PlanSettings {
+        let mut s = PlanSettings {
+            corridor: match self.corridor {
+                CorridorArg::Dijkstra => CorridorChoice::Dijkstra,
+                CorridorArg::Global => CorridorChoice::Global,
+            },
+            algorithm: match self.optimizer {
+                OptimizerArg::Rcpso => Algorithm::Rcpso,
+                OptimizerArg::Pso => Algorithm::Pso,
+                OptimizerArg::Acs => Algorithm::Acs,
+                OptimizerArg::Exact => Algorithm::Exact,
+            },
+            seed: self.seed,
+            with_global: self.global,
+            ..PlanSettings::default()
+        };
+        s.pso.iterations = self.iterations;
+        s.pso.c1 = self.c1;
+        s.pso.c2 = self.c2;
+        s.pso.inertia = match self.inertia {
+            InertiaArg::Constant => Inertia::Constant { w: self.w },
+            InertiaArg::Linear => Inertia::Linear {
+                w_min: self.w_min,
+                w_max: self.w_max,
+            },
+            InertiaArg::Exponential => Inertia::Exponential {
+                w_min: self.w_min,
+                w_max: self.w_max,
+            },
+        };
+        s.acs.iterations = self.iterations;
+        if let Some(n) = self.particles {
+            s.pso.particles = n;
+            s.acs.ants = n;
+        }
+        s
+    }
+}
+
+pub(crate) fn run(args: Args) -> Result<(), Failure> {
+    let map = super::load_map(&args.map)?;
+    let d = super::decompose(&map, &args.map)?;
+    let record = plan(&map, &d, &args.settings()).map_err(|e| match e {
+        // Bad settings and unreachable goals are the input's fault.
+        ExperimentError::Plan(_) | ExperimentError::Optimizer(_) => bad_input(e),
+        ExperimentError::Corridor(_) => Failure::Internal(e.into()),
+    })?;
+    if let Some(svg) = &args.svg {
+        super::write_file(svg, &figure(&map, &d, &record))?;
+    }
+    if args.json {
+        let mut text = serde_json::to_string(&record)?;
+        text.push('\n');
+        emit(&text)
+    } else {
+        emit(&summary(&record)?)
+    }
+}
+
+fn figure(map: &rcpso_geometry::Map, d: &rcpso_geometry::Decomposition, r: &PlanRecord) -> String {
+    let name = map.name.as_deref().unwrap_or("map");
+    let mut f = MapFigure::new(d, map.start, map.goal)
+        .title(format!(
+            "{name}: {} in the {} corridor",
+            r.optimizer.label(),
+            r.corridor.label()
+        ))
+        .midpoints(false)
+        .path(
+            r.dijkstra.points.clone(),
+            "#1d4ed8",
+            Stroke::Dashed,
+            format!("Dijkstra through midpoints: {:.4}", r.dijkstra.length),
+        )
+        .path(
+            r.result.points.clone(),
+            "#d62828",
+            Stroke::Solid,
+            format!("{}: {:.4}", r.optimizer.label(), r.result.length),
+        );
+    if let Some(g) = &r.global {
+        f = f.path(
+            g.points.clone(),
+            "#2a9d8f",
+            Stroke::Solid,
+            format!("global optimum: {:.4}", g.length),
+        );
+    }
+    f.to_svg()
+}
+
+fn summary(r: &PlanRecord) -> Result<String, std::fmt::Error> {
+    let mut s = String::new();
+    writeln!(s, "{}", r.map.as_deref().unwrap_or("map"))?;
+    writeln!(
+        s,
+        "  dijkstra:   {:.4} through {} links",
+        r.dijkstra.length,
+        r.dijkstra.links.len()
+    )?;
+    writeln!(
+        s,
+        "  {:<11} {:.4} ({} corridor, exact optimum {:.4}, {} evaluations, {:.3} ms)",
+        format!("{}:", r.optimizer.label()),
+        r.result.length,
+        r.corridor.label(),
+        r.corridor_optimum,
+        r.result.evaluations,
+        r.result.elapsed_ms
+    )?;
+    let p: Vec<String> = r.result.p.iter().map(|p| format!("{p:.5}")).collect();
+    writeln!(s, "  p:          {}", p.join(" "))?;
+    if let Some(g) = &r.global {
+        writeln!(s, "  global:     {:.4}", g.length)?;
+    }
+    Ok(s)
+}

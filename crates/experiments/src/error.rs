@@ -1,0 +1,15 @@
+//! Errors of the experiments crate.
+
+/// Why a planning run or an experiment failed.
+#[derive(Debug, thiserror::Error)]
+pub enum ExperimentError {
+    /// No path, or start or goal not free.
+    #[error(transparent)]
+    Plan(#[from] rcpso_graph::PlanError),
+    /// A corridor the exact solver cannot take.
+    #[error(transparent)]
+    Corridor(#[from] rcpso_graph::CorridorError),
+    /// Invalid optimizer settings.
+    #[error(transparent)]
+    Optimizer(#[from] rcpso_optimizer::OptimizerError),
+}
