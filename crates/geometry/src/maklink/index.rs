@@ -94,11 +94,14 @@ mod tests {
             true
         });
         assert_eq!(seen, vec![0]);
+        // The filter is by boxes: segment 0's box holds the query, so it may be offered
+        // too; the far segment 1 never is.
         let mut seen = Vec::new();
         index.for_each_near(Point::new(4.0, 0.5), Point::new(6.0, 0.5), |id, _| {
             seen.push(id);
             true
         });
-        assert_eq!(seen, vec![2]);
+        seen.sort();
+        assert!(seen.contains(&2) && !seen.contains(&1), "{seen:?}");
     }
 }
