@@ -326,6 +326,191 @@ mod tests {
         assert_eq!(o.p, vec![0.0, 1.0, 0.0]);
     }
 
+    /// A random sleeve of `k` portals: consecutive portals bound a strictly convex
+    /// quadrilateral (or a triangle for a fan), the start lies behind the first and the
+    /// goal ahead of the last; each link's orientation is drawn at random.
+    pub(crate) fn random_sleeve(seed: u64, k: usize) -> Corridor {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        'again: loop {
+            let mut theta: f64 = rng.random_range(-3.0..3.0);
+            let dir = |t: f64| nalgebra::Vector2::new(t.cos(), t.sin());
+            let start = pt(rng.random_range(-5.0..5.0), rng.random_range(-5.0..5.0));
+            let mut c = start + dir(theta) * rng.random_range(0.2..3.0);
+            let mut portals: Vec<(Point, Point)> = Vec::with_capacity(k);
+            for i in 0..k {
+                if i > 0 {
+                    theta += rng.random_range(-0.8..0.8);
+                    c += dir(theta) * rng.random_range(0.2..3.0);
+                }
+                let n = nalgebra::Vector2::new(-theta.sin(), theta.cos());
+                let mut l = c + n * rng.random_range(0.05..3.0);
+                let mut r = c - n * rng.random_range(0.05..3.0);
+                if i > 0 && rng.random_bool(0.3) {
+                    if rng.random_bool(0.5) {
+                        l = portals[i - 1].0;
+                    } else {
+                        r = portals[i - 1].1;
+                    }
+                }
+                portals.push((l, r));
+            }
+            let goal = c + dir(theta) * rng.random_range(0.2..3.0);
+            if k > 0 {
+                if orient(start, portals[0].0, portals[0].1) != Orientation::Right
+                    || orient(goal, portals[k - 1].0, portals[k - 1].1) != Orientation::Left
+                {
+                    continue 'again;
+                }
+            }
+            for w in portals.windows(2) {
+                let mut ring = vec![w[0].0, w[0].1, w[1].1, w[1].0];
+                ring.dedup();
+                if ring.first() == ring.last() {
+                    ring.pop();
+                }
+                if ring.len() < 3 {
+                    continue 'again;
+                }
+                let m = ring.len();
+                if (0..m).any(|j| {
+                    orient(ring[j], ring[(j + 1) % m], ring[(j + 2) % m]) != Orientation::Left
+                }) {
+                    continue 'again;
+                }
+            }
+            let links = portals
+                .into_iter()
+                .map(|(l, r)| if rng.random_bool(0.5) { (l, r) } else { (r, l) })
+                .collect();
+            return Corridor::new(start, goal, links);
+        }
+    }
+
+    /// An independent solver: projected Newton on the smoothed length
+    /// `sum sqrt(|P_j+1 - P_j|^2 + eps^2)` (its Hessian is tridiagonal), with Armijo
+    /// backtracking and eps driven from 1e-1 down to 1e-10.
+    pub(crate) fn projected_newton(c: &Corridor) -> Vec<f64> {
+        let k = c.links.len();
+        let mut p = vec![0.5; k];
+        if k == 0 {
+            return p;
+        }
+        let d: Vec<nalgebra::Vector2<f64>> = c.links.iter().map(|(a, b)| b - a).collect();
+        let pos = |p: &[f64], j: usize| -> Point {
+            if j == 0 {
+                c.start
+            } else if j == k + 1 {
+                c.goal
+            } else {
+                c.links[j - 1].0 + d[j - 1] * p[j - 1]
+            }
+        };
+        let value = |p: &[f64], e2: f64| -> f64 {
+            (0..=k)
+                .map(|j| ((pos(p, j + 1) - pos(p, j)).norm_squared() + e2).sqrt())
+                .sum()
+        };
+        let mut eps = 1e-1;
+        while eps > 1e-11 {
+            let e2 = eps * eps;
+            for _ in 0..100 {
+                let mut g = vec![0.0; k];
+                let mut diag = vec![1e-14; k];
+                let mut off = vec![0.0; k.saturating_sub(1)];
+                for j in 0..=k {
+                    let u = pos(&p, j + 1) - pos(&p, j);
+                    let r = (u.norm_squared() + e2).sqrt();
+                    let h = (nalgebra::Matrix2::identity() - u * u.transpose() / (r * r)) / r;
+                    if j < k {
+                        // P_{j+1} is link j's point (0-based j).
+                        g[j] += u.dot(&d[j]) / r;
+                        diag[j] += d[j].dot(&(h * d[j]));
+                    }
+                    if j > 0 {
+                        g[j - 1] -= u.dot(&d[j - 1]) / r;
+                        diag[j - 1] += d[j - 1].dot(&(h * d[j - 1]));
+                    }
+                    if j > 0 && j < k {
+                        off[j - 1] -= d[j - 1].dot(&(h * d[j]));
+                    }
+                }
+                let free: Vec<bool> = (0..k)
+                    .map(|i| !((p[i] <= 0.0 && g[i] > 0.0) || (p[i] >= 1.0 && g[i] < 0.0)))
+                    .collect();
+                // Thomas algorithm on the free variables (fixed ones decouple).
+                let mut cp = vec![0.0; k];
+                let mut dp = vec![0.0; k];
+                for i in 0..k {
+                    if !free[i] {
+                        continue;
+                    }
+                    let (a, prev) = if i > 0 && free[i - 1] {
+                        (off[i - 1], true)
+                    } else {
+                        (0.0, false)
+                    };
+                    let m = diag[i] - if prev { a * cp[i - 1] } else { 0.0 };
+                    cp[i] = if i + 1 < k && free[i + 1] {
+                        off[i] / m
+                    } else {
+                        0.0
+                    };
+                    dp[i] = (-g[i] - if prev { a * dp[i - 1] } else { 0.0 }) / m;
+                }
+                let mut step = vec![0.0; k];
+                for i in (0..k).rev() {
+                    if free[i] {
+                        step[i] = dp[i]
+                            - if i + 1 < k && free[i + 1] {
+                                cp[i] * step[i + 1]
+                            } else {
+                                0.0
+                            };
+                    }
+                }
+                let f0 = value(&p, e2);
+                let mut t = 1.0;
+                let mut accepted = false;
+                while t > 1e-20 {
+                    let q: Vec<f64> = (0..k)
+                        .map(|i| (p[i] + t * step[i]).clamp(0.0, 1.0))
+                        .collect();
+                    let decrease: f64 = (0..k).map(|i| g[i] * (q[i] - p[i])).sum();
+                    if value(&q, e2) <= f0 + 1e-4 * decrease {
+                        let moved = (0..k).map(|i| (q[i] - p[i]).abs()).fold(0.0, f64::max);
+                        p = q;
+                        accepted = moved > 1e-15;
+                        break;
+                    }
+                    t *= 0.5;
+                }
+                if !accepted {
+                    break;
+                }
+            }
+            eps /= 10.0;
+        }
+        p
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn funnel_matches_an_independent_solver(seed in proptest::prelude::any::<u64>(), k in 0usize..10) {
+            let c = random_sleeve(seed, k);
+            let o = exact_corridor(&c).unwrap();
+            let p = projected_newton(&c);
+            let solver = c.length_at(&p).unwrap();
+            let scale = 1.0 + solver;
+            // The solver's point is feasible, so the exact optimum cannot be above it...
+            proptest::prop_assert!(o.length <= solver + 1e-9 * scale, "funnel {} > solver {}: {:?}", o.length, solver, c);
+            // ...and the solver gets within a whisker of it.
+            proptest::prop_assert!(solver - o.length <= 1e-6 * scale, "funnel {} < solver {}: {:?}", o.length, solver, c);
+            proptest::prop_assert!(o.p.iter().all(|t| (0.0..=1.0).contains(t)));
+            proptest::prop_assert_eq!(o.points.len(), k + 2);
+        }
+    }
+
     #[test]
     fn non_finite_is_an_error() {
         let c = Corridor::new(pt(f64::NAN, 0.0), pt(1.0, 1.0), vec![]);
