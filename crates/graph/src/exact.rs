@@ -356,12 +356,11 @@ mod tests {
                 portals.push((l, r));
             }
             let goal = c + dir(theta) * rng.random_range(0.2..3.0);
-            if k > 0 {
-                if orient(start, portals[0].0, portals[0].1) != Orientation::Right
-                    || orient(goal, portals[k - 1].0, portals[k - 1].1) != Orientation::Left
-                {
-                    continue 'again;
-                }
+            if k > 0
+                && (orient(start, portals[0].0, portals[0].1) != Orientation::Right
+                    || orient(goal, portals[k - 1].0, portals[k - 1].1) != Orientation::Left)
+            {
+                continue 'again;
             }
             for w in portals.windows(2) {
                 let mut ring = vec![w[0].0, w[0].1, w[1].1, w[1].0];
