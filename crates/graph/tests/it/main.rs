@@ -1,3 +1,5 @@
 //! Integration tests of rcpso-graph (one test binary for the crate).
 
+mod common;
 mod paper;
+mod random;

@@ -1,19 +1,9 @@
-//! The paper's map: the published and reference numbers.
+//! The paper's map (`maps/paper.toml`): the published and reference numbers.
 
-use rcpso_geometry::maklink::{Decomposition, decompose};
-use rcpso_geometry::{Bounds, PinnedLink, Point, Polygon};
-use rcpso_graph::{dijkstra_path, exact_corridor};
+use rcpso_geometry::Point;
+use rcpso_graph::{dijkstra_path, exact_corridor, global_shortest_path};
 
-pub fn pt(x: f64, y: f64) -> Point {
-    Point::new(x, y)
-}
-
-fn poly(vs: &[(f64, f64)]) -> Polygon {
-    Polygon::new(vs.iter().map(|&(x, y)| pt(x, y)).collect())
-}
-
-pub const START: (f64, f64) = (15.0, 335.0);
-pub const GOAL: (f64, f64) = (315.0, 35.0);
+use crate::common::{paper, pt};
 
 /// The reference doc's nine links, in path order and orientation.
 pub const NINE: [((f64, f64), (f64, f64)); 9] = [
@@ -28,36 +18,6 @@ pub const NINE: [((f64, f64), (f64, f64)); 9] = [
     ((183., 45.), (296., 111.)),
 ];
 
-/// The paper map's decomposition with the nine links pinned.
-pub fn paper_decomposition() -> Decomposition {
-    let obstacles = vec![
-        poly(&[(40., 288.), (40., 151.), (66., 151.), (66., 288.)]),
-        poly(&[(115., 275.), (95., 214.), (123., 163.), (170., 245.)]),
-        poly(&[(90., 106.), (90., 45.), (183., 45.), (183., 106.)]),
-        poly(&[(238., 311.), (212., 248.), (274., 268.)]),
-        poly(&[
-            (258., 205.),
-            (234., 190.),
-            (234., 111.),
-            (296., 111.),
-            (296., 137.),
-        ]),
-        poly(&[(170., 170.), (190., 150.), (210., 170.)]),
-    ];
-    let bounds = Bounds {
-        min: pt(0., 0.),
-        max: pt(360., 360.),
-    };
-    let pinned: Vec<PinnedLink> = NINE
-        .iter()
-        .map(|&((a, b), (c, d))| PinnedLink {
-            from: pt(a, b),
-            to: pt(c, d),
-        })
-        .collect();
-    decompose(&bounds, &obstacles, &pinned).expect("the paper map decomposes")
-}
-
 fn nine_links() -> Vec<(Point, Point)> {
     NINE.iter()
         .map(|&((a, b), (c, d))| (pt(a, b), pt(c, d)))
@@ -66,8 +26,8 @@ fn nine_links() -> Vec<(Point, Point)> {
 
 #[test]
 fn dijkstra_507_692_through_nine_links() {
-    let dec = paper_decomposition();
-    let path = dijkstra_path(&dec, pt(START.0, START.1), pt(GOAL.0, GOAL.1)).unwrap();
+    let (map, dec) = paper();
+    let path = dijkstra_path(&dec, map.start, map.goal).unwrap();
     assert!(
         (path.length - 507.692).abs() < 1e-3,
         "length {}",
@@ -85,8 +45,8 @@ fn dijkstra_507_692_through_nine_links() {
 
 #[test]
 fn exact_439_0011() {
-    let dec = paper_decomposition();
-    let path = dijkstra_path(&dec, pt(START.0, START.1), pt(GOAL.0, GOAL.1)).unwrap();
+    let (map, dec) = paper();
+    let path = dijkstra_path(&dec, map.start, map.goal).unwrap();
     let opt = exact_corridor(&path.corridor).unwrap();
     assert!(
         (opt.length - 439.0011).abs() < 5e-4,
@@ -109,9 +69,8 @@ fn exact_439_0011() {
 
 #[test]
 fn global_437_7698() {
-    let dec = paper_decomposition();
-    let path =
-        rcpso_graph::global_shortest_path(&dec, pt(START.0, START.1), pt(GOAL.0, GOAL.1)).unwrap();
+    let (map, dec) = paper();
+    let path = global_shortest_path(&dec, map.start, map.goal).unwrap();
     assert!(
         (path.length - 437.7698).abs() < 1e-4,
         "length {}",
@@ -120,11 +79,11 @@ fn global_437_7698() {
     assert_eq!(
         path.points,
         vec![
-            pt(START.0, START.1),
+            pt(15., 335.),
             pt(66., 288.),
             pt(95., 214.),
             pt(123., 163.),
-            pt(GOAL.0, GOAL.1)
+            pt(315., 35.)
         ]
     );
     // Its corridor's exact optimum is the path itself.
