@@ -151,12 +151,12 @@ fn astar(
         let q = pos(u);
         let gu = g[u];
         let tangent_u = (u < n).then(|| mesh.neighbours(u));
-        let cells: &[usize] = if u == s {
-            start_cells
+        let from = if u == s {
+            Viewpoint::Point(start, start_cells)
         } else {
-            &mesh.vertex_cells[u]
+            Viewpoint::Vertex(u)
         };
-        expander.expand(q, cells, None, |seen, _| {
+        expander.expand(from, None, |seen, _| {
             let v = match seen {
                 Seen::Goal => t,
                 Seen::Vertex(v) => v,
@@ -230,13 +230,13 @@ fn corridor_links(
     for w in nodes.windows(2) {
         let (u, v) = (w[0], w[1]);
         let q = pos(u);
-        let cells: &[usize] = if u == n {
-            start_cells
+        let from = if u == n {
+            Viewpoint::Point(q, start_cells)
         } else {
-            &mesh.vertex_cells[u]
+            Viewpoint::Vertex(u)
         };
         let mut found = None;
-        expander.expand(q, cells, Some(pos(v)), |seen, frame| {
+        expander.expand(from, Some(pos(v)), |seen, frame| {
             let hit = match seen {
                 Seen::Goal => v == n + 1,
                 Seen::Vertex(id) => id == v,
@@ -332,18 +332,66 @@ pub(crate) enum Seen {
     Goal,
 }
 
+/// A ray from the viewpoint `q`: towards a point, or away from it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Ray {
+    To(Point),
+    Away(Point),
+}
+
+/// The turn from ray `a` to ray `b` seen from `q`, as `orient(q, a, b)` would give for
+/// points on them (exact: an `Away` ray just flips the sign).
+fn turn(q: Point, a: Ray, b: Ray) -> Orientation {
+    let (pa, fa) = match a {
+        Ray::To(p) => (p, false),
+        Ray::Away(p) => (p, true),
+    };
+    let (pb, fb) = match b {
+        Ray::To(p) => (p, false),
+        Ray::Away(p) => (p, true),
+    };
+    let o = orient(q, pa, pb);
+    if fa != fb {
+        match o {
+            Orientation::Left => Orientation::Right,
+            Orientation::Right => Orientation::Left,
+            Orientation::Collinear => Orientation::Collinear,
+        }
+    } else {
+        o
+    }
+}
+
+/// Whether ray `x` lies in the closed cone from `r` counter-clockwise to `l` (an angle
+/// strictly between 0 and 180 degrees). Exact for any `x`.
+fn member(q: Point, r: Ray, l: Ray, x: Ray) -> bool {
+    turn(q, r, x) != Orientation::Right && turn(q, x, l) != Orientation::Right
+}
+
 /// A view cone inside one cell: the cell, the link it came in by, the cone's right and
-/// left bounding points (`None` for a root: the whole cell around the viewpoint), and
-/// the frame it came from.
+/// left bounding rays (`None` for a root around a free point: the whole cell), whether
+/// its bounds may be more than 180 degrees away from the cell's edges (a tangent wedge
+/// at a root vertex), and the frame it came from.
 #[derive(Clone, Copy, Debug)]
 struct Frame {
     cell: usize,
     entry: usize,
-    cone: Option<(Point, Point)>,
+    cone: Option<(Ray, Ray)>,
+    wedge: bool,
     parent: usize,
 }
 
 const NONE: usize = usize::MAX;
+
+/// Where a visibility expansion starts.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Viewpoint<'c> {
+    /// A free point (start) and the cells whose closure holds it: everything in view.
+    Point(Point, &'c [usize]),
+    /// A convex obstacle vertex (flat id): only directions tangent to its obstacle,
+    /// the two wedges between each edge and the other edge's extension.
+    Vertex(usize),
+}
 
 /// View-cone expansion through the cells, with reusable buffers.
 pub(crate) struct Expander<'m, 'd> {
@@ -372,31 +420,57 @@ impl<'m, 'd> Expander<'m, 'd> {
         }
     }
 
-    /// Pushes view cones from `q` out of `cells` (cells whose closure holds `q`),
-    /// calling `seen` for every obstacle vertex and for the goal in view (a point may be
-    /// reported more than once). With `target`, only cones whose closure holds the
-    /// direction to `target` are followed. `seen` returns `true` to stop.
+    /// Pushes view cones out from `from`, calling `seen` for every obstacle vertex and
+    /// for the goal in view (a point may be reported more than once; from a vertex, only
+    /// what lies in its tangent wedges). With `target`, only cones whose closure holds
+    /// the direction to `target` are followed. `seen` returns `true` to stop.
     pub(crate) fn expand(
         &mut self,
-        q: Point,
-        cells: &[usize],
+        from: Viewpoint<'_>,
         target: Option<Point>,
         mut seen: impl FnMut(Seen, usize) -> bool,
     ) -> Result<(), PlanError> {
         let mesh = self.mesh;
         self.frames.clear();
         self.stack.clear();
-        for &c in cells.iter().rev() {
-            self.frames.push(Frame {
-                cell: c,
-                entry: NONE,
-                cone: None,
-                parent: NONE,
-            });
-            self.stack.push(self.frames.len() - 1);
-        }
-        let in_cone = |r: Point, l: Point, x: Point| {
-            orient(q, r, x) != Orientation::Right && orient(q, l, x) != Orientation::Left
+        let q = match from {
+            Viewpoint::Point(q, cells) => {
+                for &c in cells.iter().rev() {
+                    self.frames.push(Frame {
+                        cell: c,
+                        entry: NONE,
+                        cone: None,
+                        wedge: false,
+                        parent: NONE,
+                    });
+                }
+                q
+            }
+            Viewpoint::Vertex(id) => {
+                let q = mesh.vertex(id);
+                let (prev, next) = mesh.neighbours(id);
+                let wedges = [
+                    (Ray::To(prev), Ray::Away(next)),
+                    (Ray::Away(prev), Ray::To(next)),
+                ];
+                for &c in mesh.vertex_cells[id].iter().rev() {
+                    for w in wedges {
+                        self.frames.push(Frame {
+                            cell: c,
+                            entry: NONE,
+                            cone: Some(w),
+                            wedge: true,
+                            parent: NONE,
+                        });
+                    }
+                }
+                q
+            }
+        };
+        self.stack.extend((0..self.frames.len()).rev());
+        let in_cone = |(r, l): (Ray, Ray), x: Point| {
+            turn(q, r, Ray::To(x)) != Orientation::Right
+                && turn(q, l, Ray::To(x)) != Orientation::Left
         };
         while let Some(f) = self.stack.pop() {
             let frame = self.frames[f];
@@ -407,7 +481,7 @@ impl<'m, 'd> Expander<'m, 'd> {
                 if let Some(id) = mesh.vertex_id[cell][j] {
                     let visible = match frame.cone {
                         None => x != q,
-                        Some((r, l)) => in_cone(r, l, x),
+                        Some(cone) => in_cone(cone, x),
                     };
                     if visible && seen(Seen::Vertex(id), f) {
                         return Ok(());
@@ -417,7 +491,7 @@ impl<'m, 'd> Expander<'m, 'd> {
             if self.goal_cell[cell] {
                 let visible = match frame.cone {
                     None => true,
-                    Some((r, l)) => in_cone(r, l, self.goal),
+                    Some(cone) => in_cone(cone, self.goal),
                 };
                 if visible && seen(Seen::Goal, f) {
                     return Ok(());
@@ -430,27 +504,48 @@ impl<'m, 'd> Expander<'m, 'd> {
                 if acr.link == frame.entry {
                     continue;
                 }
-                let (a, b) = (vs[j], vs[(j + 1) % m]);
+                let (a, b) = (Ray::To(vs[j]), Ray::To(vs[(j + 1) % m]));
                 let (r, l) = match frame.cone {
                     None => (a, b),
+                    Some((r, l)) if frame.wedge => {
+                        // Bounds and edge may be far apart: intersect two cones exactly.
+                        if turn(q, a, b) != Orientation::Left {
+                            continue;
+                        }
+                        let nr = if member(q, a, b, r) {
+                            r
+                        } else if member(q, r, l, a) {
+                            a
+                        } else {
+                            continue;
+                        };
+                        let nl = if member(q, a, b, l) {
+                            l
+                        } else if member(q, r, l, b) {
+                            b
+                        } else {
+                            continue;
+                        };
+                        (nr, nl)
+                    }
                     Some((r, l)) => (
-                        if orient(q, r, a) == Orientation::Right {
+                        if turn(q, r, a) == Orientation::Right {
                             r
                         } else {
                             a
                         },
-                        if orient(q, l, b) == Orientation::Left {
+                        if turn(q, l, b) == Orientation::Left {
                             l
                         } else {
                             b
                         },
                     ),
                 };
-                if orient(q, r, l) != Orientation::Left {
+                if turn(q, r, l) != Orientation::Left {
                     continue;
                 }
                 if let Some(t) = target
-                    && !in_cone(r, l, t)
+                    && !in_cone((r, l), t)
                 {
                     continue;
                 }
@@ -463,6 +558,7 @@ impl<'m, 'd> Expander<'m, 'd> {
                     cell: acr.cell,
                     entry: acr.link,
                     cone: Some((r, l)),
+                    wedge: false,
                     parent: f,
                 });
                 self.stack.push(self.frames.len() - 1);
