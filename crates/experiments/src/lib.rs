@@ -12,9 +12,12 @@
     warn(clippy::unwrap_used, clippy::expect_used, clippy::panic)
 )]
 
+pub mod chart;
 pub mod error;
 pub mod figure;
 pub mod plan;
 pub mod problem;
+pub mod record;
+pub mod scenario;
 
 pub use error::ExperimentError;
