@@ -580,3 +580,46 @@ impl<'m, 'd> Expander<'m, 'd> {
         (self.frames[f].cell, links, here)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::exact_corridor;
+    use crate::mesh::tests::{pt, two_cells};
+
+    #[test]
+    fn straight_across_the_link() {
+        let dec = two_cells(true);
+        let path = global_shortest_path(&dec, pt(0.5, 0.2), pt(1.5, 0.8)).unwrap();
+        assert!((path.length - (1.0f64 + 0.36).sqrt()).abs() < 1e-12);
+        assert_eq!(path.points, vec![pt(0.5, 0.2), pt(1.5, 0.8)]);
+        assert_eq!(path.links, vec![0]);
+        let o = exact_corridor(&path.corridor).unwrap();
+        assert!((o.length - path.length).abs() < 1e-12);
+    }
+
+    #[test]
+    fn errors() {
+        let dec = two_cells(false);
+        assert_eq!(
+            global_shortest_path(&dec, pt(0.5, 0.5), pt(1.5, 0.5)),
+            Err(PlanError::Unreachable)
+        );
+        let dec = two_cells(true);
+        assert_eq!(
+            global_shortest_path(&dec, pt(0.5, 0.5), pt(2.5, 0.5)),
+            Err(PlanError::GoalNotFree(pt(2.5, 0.5)))
+        );
+        assert_eq!(
+            global_shortest_path(&dec, pt(0.5, f64::INFINITY), pt(1.5, 0.5)),
+            Err(PlanError::NonFinite)
+        );
+    }
+
+    #[test]
+    fn same_point() {
+        let dec = two_cells(true);
+        let path = global_shortest_path(&dec, pt(0.5, 0.5), pt(0.5, 0.5)).unwrap();
+        assert_eq!(path.length, 0.0);
+    }
+}

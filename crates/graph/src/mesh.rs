@@ -144,3 +144,77 @@ pub(crate) fn convex_contains(vs: &[Point], p: Point) -> bool {
     }
     (0..n).all(|j| orient(vs[j], vs[(j + 1) % n], p) != Orientation::Right)
 }
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use rcpso_geometry::{
+        Bounds, Cell, Decomposition, Link, LinkEnd, LinkKind, Point, Polygon, Wall,
+    };
+
+    use super::*;
+
+    pub(crate) fn pt(x: f64, y: f64) -> Point {
+        Point::new(x, y)
+    }
+
+    fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Polygon {
+        Polygon::new(vec![pt(x0, y0), pt(x1, y0), pt(x1, y1), pt(x0, y1)])
+    }
+
+    /// Bounds [0,2]x[0,1], no obstacles, two unit cells; with `linked`, the wall-to-wall
+    /// link x = 1 (from the bottom up) joins them.
+    pub(crate) fn two_cells(linked: bool) -> Decomposition {
+        let links = if linked {
+            vec![Link {
+                from: pt(1.0, 0.0),
+                to: pt(1.0, 1.0),
+                kind: LinkKind::Pinned,
+                ends: [LinkEnd::Wall(Wall::Bottom), LinkEnd::Wall(Wall::Top)],
+            }]
+        } else {
+            Vec::new()
+        };
+        let ids = if linked { vec![0] } else { Vec::new() };
+        Decomposition {
+            bounds: Bounds {
+                min: pt(0.0, 0.0),
+                max: pt(2.0, 1.0),
+            },
+            obstacles: Vec::new(),
+            links,
+            cells: vec![
+                Cell {
+                    polygon: rect(0.0, 0.0, 1.0, 1.0),
+                    links: ids.clone(),
+                },
+                Cell {
+                    polygon: rect(1.0, 0.0, 2.0, 1.0),
+                    links: ids,
+                },
+            ],
+        }
+    }
+
+    #[test]
+    fn adjacency_across_the_link() {
+        let dec = two_cells(true);
+        let mesh = Mesh::new(&dec).unwrap();
+        // Cell 0's edge (1,0) -> (1,1) is edge 1.
+        assert_eq!(mesh.across[0][1], Some(Across { link: 0, cell: 1 }));
+        assert_eq!(mesh.across[1][3], Some(Across { link: 0, cell: 0 }));
+        assert_eq!(mesh.across[0][0], None);
+        assert_eq!(mesh.cells_containing(pt(0.5, 0.5)), vec![0]);
+        assert_eq!(mesh.cells_containing(pt(1.0, 0.5)), vec![0, 1]);
+        assert!(mesh.cells_containing(pt(3.0, 0.5)).is_empty());
+    }
+
+    #[test]
+    fn bad_link_index_is_an_error() {
+        let mut dec = two_cells(true);
+        dec.cells[0].links.push(7);
+        assert!(matches!(
+            Mesh::new(&dec),
+            Err(PlanError::InvalidDecomposition(_))
+        ));
+    }
+}

@@ -231,3 +231,56 @@ pub(crate) fn check_finite(start: Point, goal: Point) -> Result<(), PlanError> {
         Err(PlanError::NonFinite)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mesh::tests::{pt, two_cells};
+
+    #[test]
+    fn through_the_one_link() {
+        let dec = two_cells(true);
+        let path = dijkstra_path(&dec, pt(0.5, 0.5), pt(1.5, 0.5)).unwrap();
+        assert_eq!(path.length, 1.0);
+        assert_eq!(path.links, vec![0]);
+        assert_eq!(path.points, vec![pt(0.5, 0.5), pt(1.0, 0.5), pt(1.5, 0.5)]);
+        assert_eq!(path.corridor.links, vec![(pt(1.0, 0.0), pt(1.0, 1.0))]);
+    }
+
+    #[test]
+    fn shared_cell_joins_start_and_goal() {
+        let dec = two_cells(true);
+        let path = dijkstra_path(&dec, pt(0.2, 0.5), pt(0.8, 0.5)).unwrap();
+        assert!((path.length - 0.6).abs() < 1e-12);
+        assert!(path.links.is_empty());
+        // A start on the link is in both cells.
+        let path = dijkstra_path(&dec, pt(1.0, 0.2), pt(1.5, 0.2)).unwrap();
+        assert!((path.length - 0.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn errors() {
+        let dec = two_cells(false);
+        assert_eq!(
+            dijkstra_path(&dec, pt(0.5, 0.5), pt(1.5, 0.5)),
+            Err(PlanError::Unreachable)
+        );
+        assert_eq!(
+            PlanError::Unreachable.to_string(),
+            "no collision-free path from start to goal"
+        );
+        let dec = two_cells(true);
+        assert_eq!(
+            dijkstra_path(&dec, pt(5.0, 0.5), pt(1.5, 0.5)),
+            Err(PlanError::StartNotFree(pt(5.0, 0.5)))
+        );
+        assert_eq!(
+            dijkstra_path(&dec, pt(0.5, 0.5), pt(1.5, -0.5)),
+            Err(PlanError::GoalNotFree(pt(1.5, -0.5)))
+        );
+        assert_eq!(
+            dijkstra_path(&dec, pt(f64::NAN, 0.5), pt(1.5, 0.5)),
+            Err(PlanError::NonFinite)
+        );
+    }
+}

@@ -140,15 +140,21 @@ fn point_segment_distance(p: Point, a: Point, b: Point) -> f64 {
 /// The shortest collision-free path length by brute force: Dijkstra on the full
 /// visibility graph of start, goal and every obstacle vertex.
 pub fn brute_force_shortest(map: &Map) -> Option<f64> {
-    let mut nodes = vec![map.start, map.goal];
-    for o in &map.obstacles {
-        nodes.extend_from_slice(o.polygon.vertices());
+    let obstacles: Vec<Polygon> = map.obstacles.iter().map(|o| o.polygon.clone()).collect();
+    brute_force_among(map.start, map.goal, &obstacles)
+}
+
+/// [`brute_force_shortest`] on bare obstacles.
+pub fn brute_force_among(start: Point, goal: Point, obstacles: &[Polygon]) -> Option<f64> {
+    let mut nodes = vec![start, goal];
+    for o in obstacles {
+        nodes.extend_from_slice(o.vertices());
     }
     let n = nodes.len();
     let visible = |i: usize, j: usize| {
-        map.obstacles
+        obstacles
             .iter()
-            .all(|o| segment_avoids(nodes[i], nodes[j], &o.polygon))
+            .all(|o| segment_avoids(nodes[i], nodes[j], o))
     };
     let mut dist = vec![f64::INFINITY; n];
     let mut done = vec![false; n];

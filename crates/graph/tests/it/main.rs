@@ -3,3 +3,4 @@
 mod common;
 mod paper;
 mod random;
+mod star;
