@@ -46,3 +46,23 @@ proptest! {
             "global {} brute force {}", global.length, brute);
     }
 }
+
+/// The brute-force comparison on larger maps (slow in debug: run with
+/// `cargo test -p rcpso-graph --release -- --ignored`).
+#[test]
+#[ignore = "slow: brute force is cubic"]
+fn global_equals_brute_force_on_larger_maps() {
+    for seed in 0..20u64 {
+        for obstacles in [40, 80] {
+            let (map, dec) = random(obstacles, seed, 0.5);
+            let global = global_shortest_path(&dec, map.start, map.goal).unwrap();
+            let brute = brute_force_shortest(&map).unwrap();
+            assert!(
+                (global.length - brute).abs() <= 1e-9 * (1.0 + brute),
+                "{obstacles} obstacles, seed {seed}: global {} brute force {brute}",
+                global.length
+            );
+            assert!(collision_free(&global.points, &map));
+        }
+    }
+}
