@@ -416,7 +416,7 @@ impl<'m, 'd> Expander<'m, 'd> {
             goal_cell,
             frames: Vec::new(),
             stack: Vec::new(),
-            cap: edges.saturating_mul(edges).clamp(1 << 16, 1 << 24),
+            cap: edges.saturating_mul(edges).clamp(1 << 16, 1 << 22),
         }
     }
 
