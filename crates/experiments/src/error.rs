@@ -9,6 +9,15 @@ pub enum ExperimentError {
     /// A corridor the exact solver cannot take.
     #[error(transparent)]
     Corridor(#[from] rcpso_graph::CorridorError),
+    /// A generated map could not be made.
+    #[error(transparent)]
+    Generate(#[from] rcpso_geometry::generate::GenerateError),
+    /// A map is invalid.
+    #[error(transparent)]
+    Map(#[from] rcpso_geometry::MapError),
+    /// The free space could not be decomposed.
+    #[error(transparent)]
+    Maklink(#[from] rcpso_geometry::maklink::MaklinkError),
     /// Invalid optimizer settings.
     #[error(transparent)]
     Optimizer(#[from] rcpso_optimizer::OptimizerError),

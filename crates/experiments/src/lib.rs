@@ -19,5 +19,6 @@ pub mod plan;
 pub mod problem;
 pub mod record;
 pub mod scenario;
+pub mod study;
 
 pub use error::ExperimentError;

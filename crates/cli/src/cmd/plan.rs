@@ -139,7 +139,7 @@ pub(crate) fn run(args: Args) -> Result<(), Failure> {
     let record = plan(&map, &d, &args.settings()).map_err(|e| match e {
         // Bad settings and unreachable goals are the input's fault.
         ExperimentError::Plan(_) | ExperimentError::Optimizer(_) => bad_input(e),
-        ExperimentError::Corridor(_) => Failure::Internal(e.into()),
+        _ => Failure::Internal(e.into()),
     })?;
     if let Some(svg) = &args.svg {
         super::write_file(svg, &figure(&map, &d, &record))?;

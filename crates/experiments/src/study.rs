@@ -1,0 +1,204 @@
+//! Beyond the paper: how close RCPSO comes to the exact corridor optimum on the
+//! Dijkstra corridors of random maps, by corridor size.
+
+use rcpso_geometry::generate::{GenerateOptions, generate};
+use rcpso_geometry::map::MapOptions;
+use rcpso_geometry::{Map, maklink};
+use rcpso_graph::{dijkstra_path, exact_corridor};
+use rcpso_optimizer::{PsoConfig, pso};
+use serde::{Deserialize, Serialize};
+
+use crate::error::ExperimentError;
+use crate::problem::CorridorProblem;
+
+/// One random map's Dijkstra corridor, optimized by RCPSO and exactly.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CorridorTrial {
+    /// The generator seed of the map (also the RCPSO seed).
+    pub seed: u64,
+    /// Obstacles on the map.
+    pub obstacles: usize,
+    /// Links in the Dijkstra corridor (the problem's dimension).
+    pub links: usize,
+    /// RCPSO's best length.
+    pub rcpso: f64,
+    /// The exact corridor optimum.
+    pub exact: f64,
+}
+
+impl CorridorTrial {
+    /// RCPSO's excess over the exact optimum, relative to it.
+    pub fn gap(&self) -> f64 {
+        (self.rcpso - self.exact) / self.exact
+    }
+}
+
+/// What [`random_corridors`] tries.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct StudyOptions {
+    /// How many maps (seeds `0..maps`).
+    pub maps: u64,
+    /// The most obstacles a map gets; the counts rise from 1 evenly on a log scale.
+    pub most_obstacles: usize,
+    /// Corridors with more links than this are skipped.
+    pub max_links: usize,
+    /// RCPSO's settings.
+    pub rcpso: PsoConfig,
+}
+
+impl Default for StudyOptions {
+    /// 60 maps of 1 to 600 obstacles, corridors up to 100 links, the paper's RCPSO.
+    fn default() -> Self {
+        StudyOptions {
+            maps: 60,
+            most_obstacles: 600,
+            max_links: 100,
+            rcpso: PsoConfig::rcpso(),
+        }
+    }
+}
+
+/// RCPSO against the exact optimum on the Dijkstra corridors of random maps (the
+/// generator's maps on a square growing with the obstacle count, a quarter of the
+/// obstacles concave), maps in parallel; `progress` is called after each map. The
+/// trials come in seed order, each exactly as [`trial`] gives it.
+///
+/// # Errors
+/// The first failure of the pipeline on a generated map (none is expected: it would be
+/// a bug).
+pub fn random_corridors(
+    options: &StudyOptions,
+    progress: impl Fn(u64) + Sync,
+) -> Result<Vec<CorridorTrial>, ExperimentError> {
+    use rayon::prelude::*;
+    let trials: Result<Vec<Option<CorridorTrial>>, ExperimentError> = (0..options.maps)
+        .into_par_iter()
+        .map(|seed| {
+            let t = trial(seed, options);
+            progress(seed);
+            t
+        })
+        .collect();
+    Ok(trials?.into_iter().flatten().collect())
+}
+
+/// The trial of map `seed` of the study: `None` if its corridor is empty or longer
+/// than [`StudyOptions::max_links`].
+///
+/// # Errors
+/// As [`random_corridors`].
+pub fn trial(seed: u64, options: &StudyOptions) -> Result<Option<CorridorTrial>, ExperimentError> {
+    let obstacles = obstacle_count(seed, options);
+    let generated = generate(&GenerateOptions {
+        obstacles,
+        seed,
+        size: 36.0 * (obstacles as f64).sqrt().max(10.0),
+        concave_share: 0.25,
+    })?;
+    let map = Map::from_spec(&generated, "generated", &MapOptions::default())?.map;
+    let decomposition = maklink::maklink(&map)?;
+    let dijkstra = dijkstra_path(&decomposition, map.start, map.goal)?;
+    let links = dijkstra.corridor.dimension();
+    if !(1..=options.max_links).contains(&links) {
+        return Ok(None);
+    }
+    let exact = exact_corridor(&dijkstra.corridor)?.length;
+    let problem = CorridorProblem::new(&dijkstra.corridor);
+    let outcome = pso(&problem, &options.rcpso, seed, &mut ())?;
+    Ok(Some(CorridorTrial {
+        seed,
+        obstacles,
+        links,
+        rcpso: outcome.best_cost,
+        exact,
+    }))
+}
+
+/// Obstacles on map `seed`: from 1 to [`StudyOptions::most_obstacles`], evenly on a log
+/// scale, so that small and large corridors are both well represented.
+fn obstacle_count(seed: u64, options: &StudyOptions) -> usize {
+    let last = options.maps.saturating_sub(1).max(1) as f64;
+    let most = options.most_obstacles.max(1) as f64;
+    most.powf(seed.min(options.maps) as f64 / last)
+        .round()
+        .max(1.0) as usize
+}
+
+/// Trials of one range of corridor sizes.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SizeClass {
+    /// Fewest links.
+    pub min_links: usize,
+    /// Most links.
+    pub max_links: usize,
+    /// How many trials.
+    pub trials: usize,
+    /// Share of them within the tolerance of the exact optimum.
+    pub within: f64,
+    /// Median relative gap to the exact optimum.
+    pub median_gap: f64,
+}
+
+/// Trials grouped by corridor size (1–5, 6–10, 11–25, 26–50, 51–100 links), with the
+/// share within `tolerance` (relative) of the exact optimum; empty classes left out.
+pub fn by_size(trials: &[CorridorTrial], tolerance: f64) -> Vec<SizeClass> {
+    const BUCKETS: [(usize, usize); 5] = [(1, 5), (6, 10), (11, 25), (26, 50), (51, 100)];
+    BUCKETS
+        .iter()
+        .filter_map(|&(lo, hi)| {
+            let mut gaps: Vec<f64> = trials
+                .iter()
+                .filter(|t| (lo..=hi).contains(&t.links))
+                .map(CorridorTrial::gap)
+                .collect();
+            if gaps.is_empty() {
+                return None;
+            }
+            gaps.sort_by(f64::total_cmp);
+            let within = gaps.iter().filter(|&&g| g <= tolerance).count();
+            let median = gaps[gaps.len() / 2];
+            Some(SizeClass {
+                min_links: lo,
+                max_links: hi,
+                trials: gaps.len(),
+                within: within as f64 / gaps.len() as f64,
+                median_gap: median,
+            })
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parallel_trials_are_the_sequential_ones() {
+        let options = StudyOptions {
+            maps: 6,
+            most_obstacles: 12,
+            rcpso: PsoConfig {
+                iterations: 20,
+                ..PsoConfig::rcpso()
+            },
+            ..StudyOptions::default()
+        };
+        let parallel = random_corridors(&options, |_| {}).unwrap();
+        let sequential: Vec<CorridorTrial> = (0..options.maps)
+            .filter_map(|s| trial(s, &options).unwrap())
+            .collect();
+        assert_eq!(parallel, sequential);
+        assert!(!parallel.is_empty());
+        for t in &parallel {
+            assert!(
+                t.rcpso >= t.exact - 1e-9,
+                "RCPSO below the exact optimum: {t:?}"
+            );
+        }
+        let classes = by_size(&parallel, 1e-3);
+        assert_eq!(
+            classes.iter().map(|c| c.trials).sum::<usize>(),
+            parallel.len()
+        );
+    }
+}
