@@ -1,20 +1,216 @@
 //! Project automation, in the style of rust-analyzer's xtask: `cargo xtask <command>`.
 //!
-//! `reproduce` arrives with the experiments issue.
-use clap::Parser;
+//! - `cargo xtask reproduce [--out DIR] [--runs N] [--check]`: runs the paper's
+//!   experiments (Tables I and II, Figs. 1, 2, 4–8) and writes `REPORT.md`, CSV and JSON
+//!   records and SVG figures into `DIR` (default: the workspace's `results/`); with
+//!   `--check`, recomputes them and compares with what is in `DIR` instead, exiting
+//!   non-zero with a diff when a number differs.
+//!
+//! The experiments themselves live in `rcpso-experiments`; this binary only reads the
+//! map, drives the progress bar and writes or compares the files.
+#![allow(clippy::print_stdout, clippy::print_stderr)]
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::time::{Duration, Instant};
+
+use anyhow::{Context, Result};
+use clap::{Parser, Subcommand};
+use indicatif::{ProgressBar, ProgressStyle};
+use rcpso_experiments::report::{OutputFile, RunInfo, compare};
+use rcpso_experiments::reproduce::{ReproduceConfig, reproduce};
+use rcpso_experiments::scenario::{Execution, Setup};
+use rcpso_geometry::{Map, MapOptions};
 
 /// rcpso project tasks.
 #[derive(Parser)]
-#[command(name = "xtask", about = "rcpso project tasks (reproduce arrives with the experiments issue)")]
-struct Args {
-    /// The task to run.
-    task: Option<String>,
+#[command(name = "xtask", about = "rcpso project tasks")]
+struct Cli {
+    #[command(subcommand)]
+    task: Task,
 }
 
-fn main() -> anyhow::Result<()> {
-    let args = Args::parse();
-    match args.task.as_deref() {
-        None => Ok(()),
-        Some(other) => anyhow::bail!("unknown task {other:?}"),
+#[derive(Subcommand)]
+enum Task {
+    /// Reproduce the paper's tables and figures into results/ (or check them).
+    Reproduce(ReproduceArgs),
+}
+
+#[derive(clap::Args)]
+struct ReproduceArgs {
+    /// Output folder (default: results/ at the workspace root).
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Seeds per configuration (seeds 0..N).
+    #[arg(long, value_name = "N", default_value_t = 30)]
+    runs: u64,
+    /// Recompute and compare with the files in the output folder instead of writing them;
+    /// exit non-zero with a diff when they differ.
+    #[arg(long)]
+    check: bool,
+}
+
+/// The paper's map, relative to the workspace root.
+const MAP: &str = "maps/paper.toml";
+/// The default output folder, relative to the workspace root.
+const RESULTS: &str = "results";
+/// At most this many differing lines are printed by `--check`.
+const MAX_DIFF_LINES: usize = 40;
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let outcome = match cli.task {
+        Task::Reproduce(args) => reproduce_task(&args),
+    };
+    match outcome {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("xtask: error: {e:#}");
+            ExitCode::FAILURE
+        }
     }
+}
+
+fn workspace_root() -> PathBuf {
+    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
+    manifest.parent().unwrap_or(manifest).to_path_buf()
+}
+
+fn reproduce_task(args: &ReproduceArgs) -> Result<ExitCode> {
+    let root = workspace_root();
+    let out = args.out.clone().unwrap_or_else(|| root.join(RESULTS));
+    let started = Instant::now();
+
+    let map_path = root.join(MAP);
+    let text = std::fs::read_to_string(&map_path)
+        .with_context(|| format!("cannot read the paper's map {}", map_path.display()))?;
+    let loaded = Map::from_toml_str(&text, MAP, &MapOptions::default())
+        .with_context(|| format!("cannot load {MAP}"))?;
+    let decomposition = rcpso_geometry::maklink::maklink(&loaded.map)
+        .with_context(|| format!("cannot decompose {MAP}"))?;
+    let setup = Setup::new(loaded.map, decomposition).context("cannot plan on the paper's map")?;
+
+    let config = ReproduceConfig {
+        runs: args.runs,
+        ..ReproduceConfig::default()
+    };
+    let bar = ProgressBar::new(config.total_runs());
+    bar.set_style(
+        ProgressStyle::with_template("{prefix} [{bar:40}] {pos}/{len} runs ({elapsed})")
+            .unwrap_or_else(|_| ProgressStyle::default_bar())
+            .progress_chars("=> "),
+    );
+    bar.set_prefix(if args.check {
+        "checking"
+    } else {
+        "reproducing"
+    });
+    let tick = || bar.inc(1);
+    let runs_started = Instant::now();
+    let reproduction = reproduce(setup, &config, Execution::Parallel, &tick)?;
+    let runs_time = runs_started.elapsed();
+    bar.finish_and_clear();
+
+    let mut command = String::from("cargo xtask reproduce");
+    if args.runs != ReproduceConfig::default().runs {
+        command.push_str(&format!(" --runs {}", args.runs));
+    }
+    // The report cannot contain the time it took to write itself: it states the time
+    // from reading the map to the last file built, measured once without it.
+    let mut info = RunInfo {
+        machine: machine(),
+        run_time: String::new(),
+        command,
+        map_source: MAP.to_string(),
+    };
+    let _ = reproduction.files(&info)?;
+    let total = started.elapsed();
+    info.run_time = format!(
+        "{} from reading the map to the last file built ({} runs in {}; release build, {} threads)",
+        seconds(total),
+        config.total_runs(),
+        seconds(runs_time),
+        threads()
+    );
+    let files = reproduction.files(&info)?;
+
+    if args.check {
+        let differences = compare(&files, &|rel| std::fs::read_to_string(out.join(rel)).ok());
+        if differences.is_empty() {
+            let checked = files.iter().filter(|f| f.checked).count();
+            println!(
+                "xtask: {} matches: {checked} files, every number as printed ({} runs, {})",
+                out.display(),
+                config.total_runs(),
+                seconds(started.elapsed())
+            );
+            return Ok(ExitCode::SUCCESS);
+        }
+        eprintln!(
+            "xtask: {} differs from a fresh run in {} lines:\n",
+            out.display(),
+            differences.len()
+        );
+        for d in differences.iter().take(MAX_DIFF_LINES) {
+            eprintln!("{d}");
+        }
+        if differences.len() > MAX_DIFF_LINES {
+            eprintln!("... and {} more", differences.len() - MAX_DIFF_LINES);
+        }
+        eprintln!(
+            "\nIf the change is intended, run `cargo xtask reproduce` and commit {}.",
+            out.display()
+        );
+        return Ok(ExitCode::FAILURE);
+    }
+
+    write_files(&out, &files)?;
+    println!(
+        "xtask: wrote {} files to {} ({} runs; {})",
+        files.len(),
+        out.display(),
+        config.total_runs(),
+        info.run_time
+    );
+    Ok(ExitCode::SUCCESS)
+}
+
+fn write_files(out: &Path, files: &[OutputFile]) -> Result<()> {
+    for f in files {
+        let path = out.join(&f.path);
+        if let Some(dir) = path.parent() {
+            std::fs::create_dir_all(dir)
+                .with_context(|| format!("cannot create {}", dir.display()))?;
+        }
+        std::fs::write(&path, &f.contents)
+            .with_context(|| format!("cannot write {}", path.display()))?;
+    }
+    Ok(())
+}
+
+fn seconds(d: Duration) -> String {
+    format!("{:.2} s", d.as_secs_f64())
+}
+
+fn threads() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
+/// CPU model, core count and OS, for the report.
+fn machine() -> String {
+    let cpu = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("model name"))
+                .and_then(|l| l.split(':').nth(1))
+                .map(|m| m.trim().to_string())
+        })
+        .unwrap_or_else(|| "unknown CPU".to_string());
+    format!(
+        "{cpu}, {} cores available, {} {}",
+        threads(),
+        std::env::consts::OS,
+        std::env::consts::ARCH
+    )
 }

@@ -122,7 +122,10 @@ pub fn chart_svg(
     for p in panels {
         let ok = |(a, b): (f64, f64)| a.is_finite() && b.is_finite() && a < b;
         if !ok(p.x_range) || !ok(p.y_range) {
-            return Err(err(&format!("panel {:?} has an empty or non-finite range", p.title)));
+            return Err(err(&format!(
+                "panel {:?} has an empty or non-finite range",
+                p.title
+            )));
         }
     }
     let mut svg = String::new();
@@ -143,10 +146,7 @@ pub fn chart_svg(
 
 type Area<'a> = DrawingArea<SVGBackend<'a>, plotters::coord::Shift>;
 
-fn draw_panel(
-    area: &Area<'_>,
-    panel: &Panel,
-) -> Result<(), DrawingAreaErrorKind<std::io::Error>> {
+fn draw_panel(area: &Area<'_>, panel: &Panel) -> Result<(), DrawingAreaErrorKind<std::io::Error>> {
     let (x0, x1) = panel.x_range;
     let (y0, y1) = panel.y_range;
     let clamp = |y: f64| y.clamp(y0, y1);
@@ -161,12 +161,17 @@ fn draw_panel(
         .x_desc(panel.x_label.as_str())
         .y_desc(panel.y_label.as_str())
         .light_line_style(RGBColor(235, 235, 235))
+        .x_label_formatter(&|x| trim_number(*x))
+        .y_label_formatter(&|y| trim_number(*y))
         .label_style(("sans-serif", 12))
         .draw()?;
     for band in &panel.bands {
         let (r, g, b) = band.color;
-        let mut outline: Vec<(f64, f64)> =
-            band.points.iter().map(|&(x, _, hi)| (x, clamp(hi))).collect();
+        let mut outline: Vec<(f64, f64)> = band
+            .points
+            .iter()
+            .map(|&(x, _, hi)| (x, clamp(hi)))
+            .collect();
         outline.extend(band.points.iter().rev().map(|&(x, lo, _)| (x, clamp(lo))));
         chart.draw_series(std::iter::once(Polygon::new(
             outline,
@@ -185,8 +190,12 @@ fn draw_panel(
         };
         if !line.label.is_empty() {
             labelled = true;
+            // A dashed line's legend is two dashes; a solid one's a single stroke.
+            let (first, second) = if line.dashed { (9, 13) } else { (22, 22) };
             drawn.label(line.label.as_str()).legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 22, y)], style)
+                EmptyElement::at((x, y))
+                    + PathElement::new(vec![(0, 0), (first, 0)], style)
+                    + PathElement::new(vec![(second, 0), (22, 0)], style)
             });
         }
     }
@@ -204,6 +213,17 @@ fn draw_panel(
             .draw()?;
     }
     Ok(())
+}
+
+/// A tick label: no trailing zeros ("20", "439.5"), at most 3 decimals.
+fn trim_number(x: f64) -> String {
+    let s = format!("{x:.3}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" {
+        "0".to_string()
+    } else {
+        s.to_string()
+    }
 }
 
 #[cfg(test)]
@@ -238,6 +258,14 @@ mod tests {
         assert!(svg.contains("iteration"));
         assert!(svg.contains("median &amp; co"));
         assert!(svg.contains("<polygon") || svg.contains("<path"));
+    }
+
+    #[test]
+    fn tick_labels() {
+        assert_eq!(trim_number(20.0), "20");
+        assert_eq!(trim_number(439.5), "439.5");
+        assert_eq!(trim_number(0.25), "0.25");
+        assert_eq!(trim_number(-0.0001), "0");
     }
 
     #[test]

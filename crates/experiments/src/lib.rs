@@ -18,6 +18,8 @@ pub mod figure;
 pub mod plan;
 pub mod problem;
 pub mod record;
+pub mod report;
+pub mod reproduce;
 pub mod scenario;
 pub mod study;
 

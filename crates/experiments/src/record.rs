@@ -24,6 +24,10 @@ pub struct RunRecord {
     /// The first iteration (1-based) whose best length is within
     /// [`OPTIMUM_TOLERANCE`] of the exact optimum, if any.
     pub iterations_to_optimum: Option<usize>,
+    /// The first iteration (1-based) whose best length is within [`OPTIMUM_TOLERANCE`]
+    /// of this run's own final length: where its curve goes flat (the paper's "stable
+    /// solution around the fortieth iteration").
+    pub iterations_to_final: usize,
 }
 
 impl RunRecord {
@@ -36,6 +40,11 @@ impl RunRecord {
             p: run.p.clone(),
             evaluations: run.evaluations,
             iterations_to_optimum: run.best.iter().position(|&b| b <= target).map(|i| i + 1),
+            iterations_to_final: run
+                .best
+                .iter()
+                .position(|&b| b <= threshold(run.length))
+                .map_or(0, |i| i + 1),
         }
     }
 }
@@ -67,6 +76,8 @@ pub struct SeedStatistics {
     /// Median over the runs that got there of the first iteration within
     /// [`OPTIMUM_TOLERANCE`] of the optimum; `None` when no run did.
     pub median_iterations_to_optimum: Option<f64>,
+    /// Median of [`RunRecord::iterations_to_final`] (0 when there are no runs).
+    pub median_iterations_to_final: f64,
 }
 
 impl SeedStatistics {
@@ -92,6 +103,13 @@ impl SeedStatistics {
                 at.len() as f64 / runs.len() as f64
             },
             median_iterations_to_optimum: median(&at),
+            median_iterations_to_final: median(
+                &runs
+                    .iter()
+                    .map(|r| r.iterations_to_final as f64)
+                    .collect::<Vec<_>>(),
+            )
+            .unwrap_or(0.0),
         }
     }
 }
@@ -267,8 +285,10 @@ mod tests {
     fn iterations_to_optimum_is_the_first_within_tolerance() {
         let r = RunRecord::new(&run(0, &[500.0, 100.02, 100.009, 100.0]), 100.0);
         assert_eq!(r.iterations_to_optimum, Some(3));
+        assert_eq!(r.iterations_to_final, 3);
         let r = RunRecord::new(&run(0, &[500.0, 100.02]), 100.0);
         assert_eq!(r.iterations_to_optimum, None);
+        assert_eq!(r.iterations_to_final, 2);
     }
 
     #[test]
