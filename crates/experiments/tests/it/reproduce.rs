@@ -1,0 +1,226 @@
+//! The paper's experiments end to end, against the committed `results/`.
+
+use std::path::{Path, PathBuf};
+use std::sync::LazyLock;
+
+use rcpso_experiments::plan::{CorridorChoice, PlanSettings};
+use rcpso_experiments::record::{Curves, ScenarioRecord};
+use rcpso_experiments::report::{OutputFile, RunInfo, UNCHECKED, compare};
+use rcpso_experiments::reproduce::{
+    Counter, ReproduceConfig, ReproduceError, Reproduction, TABLE_I, TABLE_II, ids, reproduce,
+};
+use rcpso_experiments::scenario::{Execution, Setup, run_scenario};
+use rcpso_geometry::{Map, MapOptions};
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn setup() -> Setup {
+    let text = std::fs::read_to_string(root().join("maps/paper.toml")).unwrap();
+    let map = Map::from_toml_str(&text, "maps/paper.toml", &MapOptions::default())
+        .unwrap()
+        .map;
+    let d = rcpso_geometry::maklink::maklink(&map).unwrap();
+    Setup::new(map, d).unwrap()
+}
+
+fn info() -> RunInfo {
+    RunInfo {
+        machine: "test".into(),
+        run_time: "test".into(),
+        command: "cargo test".into(),
+        map_source: "maps/paper.toml".into(),
+    }
+}
+
+fn committed(rel: &str) -> Option<String> {
+    std::fs::read_to_string(root().join("results").join(rel)).ok()
+}
+
+/// The default reproduction (what `cargo xtask reproduce` computes), computed once.
+static DEFAULT: LazyLock<(Reproduction, Vec<OutputFile>)> = LazyLock::new(|| {
+    let r = reproduce(
+        setup(),
+        &ReproduceConfig::default(),
+        Execution::Parallel,
+        &|| {},
+    )
+    .unwrap();
+    let files = r.files(&info()).unwrap();
+    (r, files)
+});
+
+#[test]
+fn the_papers_fixed_numbers() {
+    let (r, _) = &*DEFAULT;
+    let s = &r.setup;
+    assert!((s.dijkstra.length - 507.6919).abs() < 1e-4);
+    assert_eq!(s.dijkstra.corridor.dimension(), 9);
+    assert!((s.dijkstra_optimum.length - 439.0011).abs() < 1e-4);
+    assert!((s.global.length - 437.7698).abs() < 1e-4);
+    let grid = r.grid_optimum.as_ref().unwrap();
+    assert!((grid.length - 440.2328).abs() < 1e-4);
+    assert_eq!(grid.p, [0.2, 0.1, 0.0, 0.0, 0.5, 0.5, 1.0, 1.0, 0.7]);
+    // The printed p vectors in our corridor (reference facts, 4 decimals).
+    let at = |p: &[f64]| r.length_at(p).unwrap();
+    assert!((at(&TABLE_I[0].p) - 439.2458).abs() < 1e-4);
+    assert!((at(&TABLE_I[1].p) - 439.4866).abs() < 1e-4);
+    assert!((at(&TABLE_II[1].p) - 460.2003).abs() < 1e-4);
+    assert!((at(&TABLE_II[2].p) - 476.2581).abs() < 1e-4);
+}
+
+#[test]
+fn records_and_statistics_are_consistent() {
+    let (r, _) = &*DEFAULT;
+    assert_eq!(r.results.len(), 6);
+    for res in &r.results {
+        let rec = &res.record;
+        assert_eq!(rec.runs.len(), 30);
+        let seeds: Vec<u64> = rec.runs.iter().map(|r| r.seed).collect();
+        assert_eq!(seeds, (0..30).collect::<Vec<_>>());
+        let st = &rec.statistics;
+        assert!(st.min <= st.median && st.median <= st.max);
+        assert_eq!(rec.best.length, st.min);
+        assert!(
+            st.min >= rec.optimum - 1e-9,
+            "{}: below the exact optimum",
+            rec.id
+        );
+        assert_eq!(res.curves.len(), 200);
+        // The optimizer's own best cost and the corridor's length at its p agree.
+        assert!((res.curves.best_run.last().unwrap() - rec.best.length).abs() < 1e-9);
+        // Best-so-far curves never rise.
+        assert!(res.curves.best_median.windows(2).all(|w| w[1] <= w[0]));
+    }
+    let global = r.result(ids::RCPSO_GLOBAL).unwrap();
+    assert_eq!(global.scenario.settings.corridor, CorridorChoice::Global);
+    assert!((global.record.optimum - 437.7698).abs() < 1e-4);
+}
+
+#[test]
+fn parallel_runs_equal_sequential_runs() {
+    let setup = setup();
+    let config = ReproduceConfig {
+        runs: 6,
+        ..ReproduceConfig::default()
+    };
+    for scenario in config.scenarios() {
+        let counter = Counter::default();
+        let tick = || counter.tick();
+        let parallel = run_scenario(&setup, &scenario, Execution::Parallel, &tick).unwrap();
+        let sequential = run_scenario(&setup, &scenario, Execution::Sequential, &|| {}).unwrap();
+        assert_eq!(parallel, sequential, "{}", scenario.id);
+        assert_eq!(counter.count(), 6);
+    }
+}
+
+#[test]
+fn report_shows_every_published_number() {
+    let (_, files) = &*DEFAULT;
+    let report = &files
+        .iter()
+        .find(|f| f.path == "REPORT.md")
+        .unwrap()
+        .contents;
+    for n in [
+        "507.692", "439.249", "439.248", "439.486", "439.824", "460.180", "440.233", "439.0011",
+        "437.7698",
+    ] {
+        assert!(report.contains(n), "REPORT.md lacks {n}");
+    }
+    for heading in [
+        "## Table I\n",
+        "## Table II\n",
+        "ω_min = 0.1, ω_max = 0.9",
+        "BLX-α",
+    ] {
+        assert!(report.contains(heading), "REPORT.md lacks {heading:?}");
+    }
+    assert_eq!(report.matches(UNCHECKED).count(), 3);
+    for f in files.iter().filter(|f| f.path.ends_with(".svg")) {
+        assert!(f.contents.starts_with("<svg"), "{}", f.path);
+        assert!(!f.checked);
+    }
+}
+
+#[test]
+fn a_fresh_run_matches_the_committed_results() {
+    let (_, files) = &*DEFAULT;
+    let differences = compare(files, &committed);
+    let shown: Vec<String> = differences.iter().take(10).map(|d| d.to_string()).collect();
+    assert!(
+        differences.is_empty(),
+        "results/ is stale; run `cargo xtask reproduce`:\n{}",
+        shown.join("\n")
+    );
+}
+
+/// `reproduction` with scenario `id` re-run under `change`d settings.
+fn rerun(
+    reproduction: &Reproduction,
+    id: &str,
+    change: impl Fn(&mut PlanSettings),
+) -> Reproduction {
+    let mut changed = reproduction.clone();
+    let slot = changed
+        .results
+        .iter_mut()
+        .find(|r| r.scenario.id == id)
+        .unwrap();
+    change(&mut slot.scenario.settings);
+    let runs = run_scenario(&changed.setup, &slot.scenario, Execution::Parallel, &|| {}).unwrap();
+    slot.record = ScenarioRecord::new(&slot.scenario, &runs, slot.record.optimum).unwrap();
+    slot.curves = Curves::new(&runs, slot.record.best.seed);
+    changed
+}
+
+#[test]
+fn changing_an_algorithm_makes_the_check_fail() {
+    let (default, _) = &*DEFAULT;
+    // RCPSO with a different cognitive coefficient.
+    let changed = rerun(default, ids::RCPSO_W1, |s| s.pso.c1 = 0.3);
+    let differences = compare(&changed.files(&info()).unwrap(), &committed);
+    for file in [
+        "records.json",
+        "convergence.csv",
+        "e_d.csv",
+        "runs.csv",
+        "table1.csv",
+    ] {
+        assert!(
+            differences.iter().any(|d| d.file == file),
+            "no difference in {file}"
+        );
+    }
+    // ACS with a different exploitation probability.
+    let changed = rerun(default, ids::ACS, |s| s.acs.q0 = 0.5);
+    let differences = compare(&changed.files(&info()).unwrap(), &committed);
+    assert!(differences.iter().any(|d| d.file == "records.json"));
+    assert!(differences.iter().any(|d| d.file == "convergence.csv"));
+    // Another seed for one run.
+    let changed = rerun(default, ids::BASIC_PSO, |s| s.seed = 1);
+    assert!(
+        compare(&changed.files(&info()).unwrap(), &committed).is_empty(),
+        "the settings' own seed is ignored: each run takes its scenario seed"
+    );
+    let mut shifted = default.clone();
+    shifted.results[3].scenario.seeds[0] = 99;
+    let slot = &mut shifted.results[3];
+    let runs = run_scenario(&shifted.setup, &slot.scenario, Execution::Parallel, &|| {}).unwrap();
+    slot.record = ScenarioRecord::new(&slot.scenario, &runs, slot.record.optimum).unwrap();
+    let differences = compare(&shifted.files(&info()).unwrap(), &committed);
+    assert!(differences.iter().any(|d| d.file == "runs.csv"));
+}
+
+#[test]
+fn no_seeds_is_an_error() {
+    let config = ReproduceConfig {
+        runs: 0,
+        ..ReproduceConfig::default()
+    };
+    assert!(matches!(
+        reproduce(setup(), &config, Execution::Sequential, &|| {}),
+        Err(ReproduceError::NoRuns)
+    ));
+}
