@@ -4,7 +4,15 @@
 //! - [`plan`]: one planning run (Dijkstra corridor or the global one, then an optimizer)
 //!   and its [`plan::PlanRecord`];
 //! - [`problem`]: a corridor as an optimizer problem;
-//! - [`figure`]: maps with their links and paths as SVG text (the paper's Figs. 1, 2, 4).
+//! - [`figure`]: maps with their links and paths as SVG text (the paper's Figs. 1, 2, 4);
+//! - [`scenario`]: a corridor, an algorithm, settings and seeds, run in parallel with
+//!   rayon (bit-identical to sequential runs);
+//! - [`record`]: per-seed records, statistics over seeds and per-iteration curves;
+//! - [`reproduce`]: the paper's experiments (Tables I and II, Figs. 5–8) with the
+//!   published numbers;
+//! - [`report`]: a reproduction as files (`REPORT.md`, CSV, JSON, SVG) and the
+//!   comparison behind `cargo xtask reproduce --check`;
+//! - [`chart`]: line charts with plotters' SVG backend (Figs. 5–8).
 //!
 //! Nothing here writes files or prints: the command line and `cargo xtask` do.
 #![cfg_attr(

@@ -1256,7 +1256,8 @@ fn curve_panel(
 pub struct Difference {
     /// The file, relative to the output folder.
     pub file: String,
-    /// The 1-based line among the compared lines (`None`: the whole file is missing).
+    /// The 1-based line number (in the fresh file, or in the committed one where the
+    /// fresh file has no such line); `None`: the whole file is missing.
     pub line: Option<usize>,
     /// The committed line (`None`: missing).
     pub committed: Option<String>,
@@ -1266,26 +1267,41 @@ pub struct Difference {
 
 impl std::fmt::Display for Difference {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self.line {
-            None => write!(
+        let Some(l) = self.line else {
+            return write!(
                 f,
                 "{}: not committed (run `cargo xtask reproduce`)",
                 self.file
-            ),
-            Some(l) => {
-                writeln!(f, "{}:{l}:", self.file)?;
-                writeln!(
-                    f,
-                    "  committed: {}",
-                    self.committed.as_deref().unwrap_or("(no line)")
-                )?;
-                write!(
-                    f,
-                    "  now:       {}",
-                    self.fresh.as_deref().unwrap_or("(no line)")
-                )
+            );
+        };
+        writeln!(f, "{}:{l}:", self.file)?;
+        let none = "(no line)";
+        writeln!(
+            f,
+            "  committed: {}",
+            self.committed.as_deref().unwrap_or(none)
+        )?;
+        write!(f, "  now:       {}", self.fresh.as_deref().unwrap_or(none))?;
+        if let (Some(a), Some(b)) = (&self.committed, &self.fresh) {
+            let split = |t: &str| -> Vec<String> {
+                t.split([',', '|', ' '])
+                    .filter(|w| !w.is_empty())
+                    .map(str::to_string)
+                    .collect()
+            };
+            let (a, b) = (split(a), split(b));
+            if a.len() == b.len() {
+                let changed: Vec<String> = a
+                    .iter()
+                    .zip(&b)
+                    .filter(|(x, y)| x != y)
+                    .take(6)
+                    .map(|(x, y)| format!("{x} → {y}"))
+                    .collect();
+                write!(f, "\n  changed:   {}", changed.join(", "))?;
             }
         }
+        Ok(())
     }
 }
 
@@ -1298,10 +1314,11 @@ pub fn compare(
     committed: &dyn Fn(&str) -> Option<String>,
 ) -> Vec<Difference> {
     let mut out = Vec::new();
-    let keep = |text: &str| -> Vec<String> {
+    let keep = |text: &str| -> Vec<(usize, String)> {
         text.lines()
-            .filter(|l| !l.contains(UNCHECKED))
-            .map(|l| l.trim_end_matches('\r').to_string())
+            .enumerate()
+            .filter(|(_, l)| !l.contains(UNCHECKED))
+            .map(|(i, l)| (i + 1, l.trim_end_matches('\r').to_string()))
             .collect()
     };
     for file in fresh.iter().filter(|f| f.checked) {
@@ -1317,12 +1334,12 @@ pub fn compare(
         let (old, new) = (keep(&old), keep(&file.contents));
         for i in 0..old.len().max(new.len()) {
             let (a, b) = (old.get(i), new.get(i));
-            if a != b {
+            if a.map(|x| &x.1) != b.map(|x| &x.1) {
                 out.push(Difference {
                     file: file.path.clone(),
-                    line: Some(i + 1),
-                    committed: a.cloned(),
-                    fresh: b.cloned(),
+                    line: b.or(a).map(|x| x.0),
+                    committed: a.map(|x| x.1.clone()),
+                    fresh: b.map(|x| x.1.clone()),
                 });
             }
         }
@@ -1378,6 +1395,9 @@ mod tests {
         assert_eq!(d.len(), 2);
         assert_eq!(d[0].line, Some(1));
         assert_eq!(d[1].fresh, None);
-        assert!(d[0].to_string().contains("committed: x 1.001"));
+        assert_eq!(d[1].line, Some(3));
+        let shown = d[0].to_string();
+        assert!(shown.contains("committed: x 1.001"));
+        assert!(shown.contains("changed:   1.001 → 1.000"));
     }
 }
