@@ -399,7 +399,9 @@ impl<'a> FreeSpace<'a> {
     /// Only directions inside a free sector of `g` larger than 180° are pushed. This
     /// changes no outcome: sectors only ever split, so a skipped pair can never split
     /// such a sector at `g`; if it is accepted, it is for the other end's sake, and that
-    /// end, still needing a link, streams the same pair with the same key.
+    /// end, still needing a link, streams the same pair with the same key. Pairs that
+    /// leave the other end through its obstacle are skipped too (they never become
+    /// free).
     fn push_next<'t>(
         &self,
         heap: &mut BinaryHeap<Reverse<Candidate>>,
@@ -414,10 +416,14 @@ impl<'a> FreeSpace<'a> {
             if h == g || h == prev || h == next {
                 continue;
             }
+            let w = self.positions[h];
             let in_reflex = fan
-                .sector_of(v, self.positions[h])
+                .sector_of(v, w)
                 .is_some_and(|i| fan.sector_is_reflex(v, i));
-            if !in_reflex {
+            // The far end must see `g` through its own free side. The union of a
+            // vertex's free sectors never changes (links only split them), so a pair
+            // that fails this now fails it for good.
+            if !in_reflex || self.fans[h].sector_of(w, v).is_none() {
                 continue;
             }
             let d = nalgebra::distance(&self.positions[g], &self.positions[h]);
