@@ -480,7 +480,7 @@ pub enum MapErrorKind {
     },
     /// Start or goal lies in free space that merged or grown obstacles enclose (a hole
     /// that the loader fills).
-    #[error("{point} {} lies in free space enclosed by {}", xy(.at), Sources(.sources))]
+    #[error("{point} {} lies in free space enclosed by {}: no collision-free path from start to goal", xy(.at), Sources(.sources))]
     PointInHole {
         /// Which one.
         point: Endpoint,

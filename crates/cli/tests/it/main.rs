@@ -256,7 +256,13 @@ fn plan_unreachable_goal_exits_2() {
     );
     let o = rcpso(&["plan", path.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
-    assert!(!stderr(&o).contains("panicked"));
+    let err = stderr(&o);
+    assert!(
+        err.contains("no collision-free path from start to goal"),
+        "{err}"
+    );
+    assert!(err.contains("unreachable.toml"), "{err}");
+    assert!(!err.contains("panicked"));
 }
 
 #[test]
