@@ -233,7 +233,9 @@ pub fn plan(
     })
 }
 
-/// Runs the chosen optimizer on a corridor: its result, convergence and E/D.
+/// Runs the chosen optimizer on a corridor: its result, convergence and E/D. A corridor
+/// without links (start and goal in one cell) needs no optimizer: the result is the
+/// straight segment, with no evaluations and empty curves.
 ///
 /// # Errors
 /// [`ExperimentError::Optimizer`] for invalid settings; [`ExperimentError::Corridor`]
@@ -245,6 +247,9 @@ pub fn optimize(
     let problem = CorridorProblem::new(corridor);
     let started = Instant::now();
     let (p, evaluations, trace) = match settings.algorithm {
+        // Start and goal share a cell: the straight segment is the answer, nothing to
+        // optimize.
+        _ if corridor.dimension() == 0 => (Vec::new(), 0, Trace::default()),
         Algorithm::Exact => {
             let optimum = exact_corridor(corridor)?;
             (optimum.p, 0, Trace::default())

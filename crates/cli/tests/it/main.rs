@@ -279,3 +279,28 @@ fn plan_bad_settings_exit_2() {
     ]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
 }
+
+#[test]
+fn plan_without_obstacles_is_the_straight_segment() {
+    let path = temp_map(
+        "empty.toml",
+        "start = [1, 1]\ngoal = [9, 5]\n[bounds]\nmin = [0, 0]\nmax = [10, 10]\n",
+    );
+    for optimizer in ["rcpso", "pso", "acs", "exact"] {
+        let o = rcpso(&[
+            "plan",
+            path.to_str().unwrap(),
+            "--optimizer",
+            optimizer,
+            "--json",
+        ]);
+        assert!(o.status.success(), "{optimizer}: {}", stderr(&o));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        let length = v["result"]["length"].as_f64().unwrap();
+        assert!(
+            (length - 80f64.sqrt()).abs() < 1e-12,
+            "{optimizer}: {length}"
+        );
+        assert_eq!(v["result"]["points"].as_array().unwrap().len(), 2);
+    }
+}
