@@ -102,7 +102,16 @@ impl<'a> MapFigure<'a> {
         let b = self.decomposition.bounds;
         let (w, h) = b.size();
         let margin = 30.0;
-        let legend = 18.0 * self.paths.len() as f64 + if self.title.is_some() { 24.0 } else { 0.0 };
+        // Above the map: the title (if any), then one legend line per path, then the
+        // margin. Legend line `k` is centred `LEGEND_FIRST + LEGEND_STEP * k` below the
+        // title band, so the last one stays a margin away from the map however many
+        // paths there are.
+        let header = if self.title.is_some() {
+            TITLE_BAND
+        } else {
+            0.0
+        };
+        let legend = header + LEGEND_STEP * self.paths.len() as f64;
         let scale = self.width_px / w.max(f64::MIN_POSITIVE);
         let width = self.width_px + 2.0 * margin;
         let height = h * scale + 2.0 * margin + legend;
@@ -186,8 +195,7 @@ impl<'a> MapFigure<'a> {
                 pts.join(" "),
                 path.color
             );
-            let ly =
-                top - legend + 18.0 * k as f64 + if self.title.is_some() { 36.0 } else { 12.0 };
+            let ly = header + LEGEND_FIRST + LEGEND_STEP * k as f64;
             let _ = writeln!(
                 s,
                 r#"<line x1="{margin}" y1="{ly:.1}" x2="{:.1}" y2="{ly:.1}" stroke="{}" stroke-width="2"{dash}/><text x="{:.1}" y="{:.1}">{}</text>"#,
@@ -213,8 +221,90 @@ impl<'a> MapFigure<'a> {
     }
 }
 
+/// Height of the title band at the top of a map figure (title baseline at 20 px).
+const TITLE_BAND: f64 = 24.0;
+/// Offset of the first legend line's centre below the title band.
+const LEGEND_FIRST: f64 = 12.0;
+/// Vertical distance between legend lines.
+const LEGEND_STEP: f64 = 18.0;
+
 fn escape(text: &str) -> String {
     text.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rcpso_geometry::generate::{GenerateOptions, generate};
+    use rcpso_geometry::map::MapOptions;
+    use rcpso_geometry::{Map, maklink};
+
+    /// The value of attribute `name` in the SVG element starting at `element`.
+    fn attribute(element: &str, name: &str) -> f64 {
+        let key = format!(" {name}=\"");
+        let from = element.find(&key).unwrap() + key.len();
+        let to = from + element[from..].find('"').unwrap();
+        element[from..to].parse().unwrap()
+    }
+
+    #[test]
+    fn legend_fits_between_title_and_map_for_any_number_of_paths() {
+        let spec = generate(&GenerateOptions {
+            obstacles: 4,
+            ..GenerateOptions::default()
+        })
+        .unwrap();
+        let map = Map::from_spec(&spec, "generated", &MapOptions::default())
+            .unwrap()
+            .map;
+        let d = maklink::maklink(&map).unwrap();
+        for titled in [false, true] {
+            for n in 0..=8 {
+                let mut f = MapFigure::new(&d, map.start, map.goal);
+                if titled {
+                    f = f.title("A title");
+                }
+                for k in 0..n {
+                    f = f.path(
+                        vec![map.start, map.goal],
+                        "#d62828",
+                        Stroke::Solid,
+                        format!("path {k}"),
+                    );
+                }
+                let svg = f.to_svg();
+                // The map's border is the first polygon; its top edge is its smallest y.
+                let key = "<polygon points=\"";
+                let border = &svg[svg.find(key).unwrap() + key.len()..];
+                let border = &border[..border.find('"').unwrap()];
+                let map_top = border
+                    .split(' ')
+                    .map(|xy| xy.split(',').nth(1).unwrap().parse::<f64>().unwrap())
+                    .fold(f64::INFINITY, f64::min);
+                // Legend labels: the text elements right after a legend stroke.
+                let baselines: Vec<f64> = svg
+                    .lines()
+                    .filter(|l| l.starts_with("<line x1=\"30\" "))
+                    .map(|l| attribute(&l[l.find("<text").unwrap()..], "y"))
+                    .collect();
+                assert_eq!(baselines.len(), n, "titled {titled}, {n} paths");
+                let title_bottom = if titled { 24.0 } else { 0.0 };
+                let (ascent, descent) = (11.0, 4.0);
+                let mut above = title_bottom;
+                for &b in &baselines {
+                    assert!(b - ascent >= above, "titled {titled}, {n} paths: {b}");
+                    above = b + descent;
+                }
+                // A clear gap between the last legend line and the map's border.
+                assert!(
+                    map_top - above >= 20.0,
+                    "titled {titled}, {n} paths: legend ends at {above}, map at {map_top}"
+                );
+                let height = attribute(&svg, "height");
+                assert!(height > map_top, "the map is inside the figure");
+            }
+        }
+    }
 }
