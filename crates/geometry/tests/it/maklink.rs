@@ -335,6 +335,47 @@ mod properties {
             assert_no_reflex_free_angle(&d);
         }
 
+        /// Overlapping boxes and triangles anywhere, some grown: the loader merges them
+        /// (through the polygon boolean library, whose output is snapped to its grid), so
+        /// the decomposition sees concave obstacles with awkward coordinates.
+        #[test]
+        fn decomposition_invariants_on_merged_obstacles(
+            shapes in proptest::collection::vec(
+                (5.0f64..95.0, 5.0f64..95.0, 1.0f64..25.0, 1.0f64..25.0, any::<bool>()),
+                1..25,
+            ),
+            radius in prop_oneof![Just(0.0), 0.0f64..2.0],
+        ) {
+            use rcpso_geometry::map::{MapOptions, MapSpec};
+            let obstacles = shapes
+                .iter()
+                .map(|&(x, y, w, h, triangle)| {
+                    let (x1, y1) = ((x + w).min(95.0), (y + h).min(95.0));
+                    if triangle {
+                        vec![pt(x, y), pt(x1, y), pt(x, y1)]
+                    } else {
+                        vec![pt(x, y), pt(x1, y), pt(x1, y1), pt(x, y1)]
+                    }
+                })
+                .collect();
+            let spec = MapSpec {
+                name: None,
+                start: pt(1.0, 1.0),
+                goal: pt(99.0, 99.0),
+                robot_radius: radius,
+                bounds: Bounds { min: pt(0.0, 0.0), max: pt(100.0, 100.0) },
+                obstacles,
+                pinned_links: Vec::new(),
+            };
+            // Obstacles stay 3 away from the walls and from start and goal, so every
+            // such map is valid.
+            let loaded = rcpso_geometry::Map::from_spec(&spec, "random", &MapOptions::default()).unwrap();
+            let d = rcpso_geometry::maklink::maklink(&loaded.map).unwrap();
+            check_invariants(&d);
+            assert_links_free_and_disjoint(&d);
+            assert_no_reflex_free_angle(&d);
+        }
+
         #[test]
         fn decomposition_invariants_on_random_maps((bounds, obstacles) in random_map()) {
             let d = decompose(&bounds, &obstacles, &[]).unwrap();
