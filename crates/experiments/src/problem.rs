@@ -47,6 +47,19 @@ impl Problem for CorridorProblem<'_> {
         // The optimizers always pass `dimension()` coordinates; anything else is no path.
         self.corridor.length_at(x).unwrap_or(f64::INFINITY)
     }
+
+    /// [`Corridor::lengths_at`]: the dimension checked once per batch, then several rows
+    /// at a time in vector instructions, bit for bit what `cost` gives.
+    fn cost_batch(&self, xs: &[f64], costs: &mut [f64]) {
+        if self.corridor.lengths_at(xs, costs).is_err() {
+            // Not `costs.len()` rows of `dimension()` coordinates: row by row, as the
+            // trait's default would.
+            let d = self.dimension().max(1);
+            for (x, c) in xs.chunks(d).zip(costs.iter_mut()) {
+                *c = self.cost(x);
+            }
+        }
+    }
 }
 
 impl LegProblem for CorridorProblem<'_> {
@@ -79,5 +92,11 @@ mod tests {
             assert_eq!(cost, corridor.length_at(&x).unwrap());
         }
         assert_eq!(problem.cost(&[0.5]), f64::INFINITY);
+        let xs = [0.0, 0.0, 0.25, 0.9, 1.0, 0.5, 0.3, 0.1, 0.7, 0.2];
+        let mut costs = [0.0; 5];
+        problem.cost_batch(&xs, &mut costs);
+        for (x, c) in xs.chunks_exact(2).zip(costs) {
+            assert_eq!(c.to_bits(), problem.cost(x).to_bits());
+        }
     }
 }

@@ -6,6 +6,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::CorridorError;
 
+/// Rows that [`Corridor::lengths_at`] evaluates together.
+pub const BATCH_LANES: usize = 4;
+
 /// An ordered, oriented sequence of free links from `start` to `goal`.
 ///
 /// The path at parameter vector `p` is `start, ph_1, ..., ph_k, goal` with
@@ -84,6 +87,74 @@ impl Corridor {
     /// O(k) time, no allocation.
     pub fn length_at(&self, p: &[f64]) -> Result<f64, CorridorError> {
         self.check(p)?;
+        Ok(self.length_unchecked(p))
+    }
+
+    /// The lengths at many parameter vectors at once: `ps` holds `lengths.len()` vectors
+    /// of [`Corridor::dimension`] entries each, one after the other (row-major), and
+    /// `lengths[i]` receives [`Corridor::length_at`] of row `i`, bit for bit.
+    ///
+    /// The dimension is checked once for the whole batch; rows are then evaluated
+    /// [`BATCH_LANES`] at a time with the same operations in the same order as
+    /// `length_at`, which the compiler packs into vector instructions (two square roots
+    /// per instruction with the baseline x86-64 SSE2). This is what the optimizers call
+    /// on a whole swarm.
+    ///
+    /// # Errors
+    /// [`CorridorError::Dimension`] if `ps.len()` is not `lengths.len() × dimension()`
+    /// (`expected` is then that product).
+    ///
+    /// # Complexity
+    /// O(k) time per row, no allocation.
+    pub fn lengths_at(&self, ps: &[f64], lengths: &mut [f64]) -> Result<(), CorridorError> {
+        let k = self.links.len();
+        if ps.len() != lengths.len() * k {
+            return Err(CorridorError::Dimension {
+                expected: lengths.len() * k,
+                got: ps.len(),
+            });
+        }
+        if k == 0 {
+            lengths.fill(self.length_unchecked(&[]));
+            return Ok(());
+        }
+        let mut blocks = ps
+            .chunks_exact(BATCH_LANES * k)
+            .zip(lengths.chunks_exact_mut(BATCH_LANES));
+        for (block, out) in &mut blocks {
+            let mut px = [self.start.x; BATCH_LANES];
+            let mut py = [self.start.y; BATCH_LANES];
+            let mut total = [0.0; BATCH_LANES];
+            for (j, &(a, b)) in self.links.iter().enumerate() {
+                let (ax, ay, ux, uy) = (a.x, a.y, b.x - a.x, b.y - a.y);
+                // One small loop per operation: the shape the compiler vectorizes.
+                let t: [f64; BATCH_LANES] = std::array::from_fn(|l| block[l * k + j]);
+                let qx: [f64; BATCH_LANES] = std::array::from_fn(|l| ax + ux * t[l]);
+                let qy: [f64; BATCH_LANES] = std::array::from_fn(|l| ay + uy * t[l]);
+                for l in 0..BATCH_LANES {
+                    let (dx, dy) = (qx[l] - px[l], qy[l] - py[l]);
+                    total[l] += (dx * dx + dy * dy).sqrt();
+                }
+                px = qx;
+                py = qy;
+            }
+            for l in 0..BATCH_LANES {
+                let (dx, dy) = (self.goal.x - px[l], self.goal.y - py[l]);
+                out[l] = total[l] + (dx * dx + dy * dy).sqrt();
+            }
+        }
+        let done = lengths.len() / BATCH_LANES * BATCH_LANES;
+        for (p, length) in ps[done * k..].chunks_exact(k).zip(&mut lengths[done..]) {
+            *length = self.length_unchecked(p);
+        }
+        Ok(())
+    }
+
+    /// [`Corridor::length_at`] without the dimension check: the caller guarantees
+    /// `p.len() == self.dimension()` (entries beyond the links would be ignored and
+    /// missing ones would drop links, silently).
+    fn length_unchecked(&self, p: &[f64]) -> f64 {
+        debug_assert_eq!(p.len(), self.links.len());
         let (mut px, mut py) = (self.start.x, self.start.y);
         let mut total = 0.0;
         for (&(a, b), &t) in self.links.iter().zip(p) {
@@ -95,7 +166,7 @@ impl Corridor {
             py = qy;
         }
         let (dx, dy) = (self.goal.x - px, self.goal.y - py);
-        Ok(total + (dx * dx + dy * dy).sqrt())
+        total + (dx * dx + dy * dy).sqrt()
     }
 
     /// The length through the links' midpoints (all `p_i = 0.5`): the network graph's
@@ -168,6 +239,41 @@ mod tests {
             })
         );
         assert!(c.points_at(&[0.5, 0.5, 0.5]).is_err());
+    }
+
+    #[test]
+    fn batch_lengths_equal_single_lengths_bit_for_bit() {
+        let c = Corridor::new(
+            pt(15.0, 335.0),
+            pt(315.0, 35.0),
+            vec![
+                (pt(40.0, 288.0), pt(238.0, 311.0)),
+                (pt(170.0, 245.0), pt(212.0, 248.0)),
+                (pt(212.0, 248.0), pt(170.0, 170.0)),
+            ],
+        );
+        // Every row count from 0 to 3 full blocks plus a remainder of each size.
+        for rows in 0..=3 * BATCH_LANES + BATCH_LANES - 1 {
+            let ps: Vec<f64> = (0..rows * 3)
+                .map(|i| ((i as f64 * 0.618_034) % 1.3) - 0.15)
+                .collect();
+            let mut lengths = vec![f64::NAN; rows];
+            assert_eq!(c.lengths_at(&ps, &mut lengths), Ok(()));
+            for (p, l) in ps.chunks_exact(3).zip(&lengths) {
+                assert_eq!(c.length_at(p).map(f64::to_bits), Ok(l.to_bits()));
+            }
+        }
+        assert_eq!(
+            c.lengths_at(&[0.5; 5], &mut [0.0; 2]),
+            Err(CorridorError::Dimension {
+                expected: 6,
+                got: 5
+            })
+        );
+        let straight = Corridor::new(pt(0.0, 0.0), pt(3.0, 4.0), vec![]);
+        let mut lengths = [0.0; 3];
+        assert_eq!(straight.lengths_at(&[], &mut lengths), Ok(()));
+        assert_eq!(lengths, [5.0; 3]);
     }
 
     #[test]
