@@ -4,7 +4,9 @@
 //!   experiments (Tables I and II, Figs. 1, 2, 4–8) and writes `REPORT.md`, CSV and JSON
 //!   records and SVG figures into `DIR` (default: the workspace's `results/`); with
 //!   `--check`, recomputes them and compares with what is in `DIR` instead, exiting
-//!   non-zero with a diff when a number differs.
+//!   non-zero with a diff when a number differs. Beyond the paper, it also runs the
+//!   random-corridor study (RCPSO against the exact optimum on the Dijkstra corridors
+//!   of 60 random maps) into `random-corridors.csv` and a section of `REPORT.md`.
 //!
 //! The experiments themselves live in `rcpso-experiments`; this binary only reads the
 //! map, drives the progress bar and writes or compares the files.
@@ -94,9 +96,11 @@ fn reproduce_task(args: &ReproduceArgs) -> Result<ExitCode> {
         runs: args.runs,
         ..ReproduceConfig::default()
     };
-    let bar = ProgressBar::new(config.total_runs());
+    // One step per run of the paper's scenarios and one per map of the random-corridor
+    // study.
+    let bar = ProgressBar::new(config.progress_steps());
     bar.set_style(
-        ProgressStyle::with_template("{prefix} [{bar:40}] {pos}/{len} runs ({elapsed})")
+        ProgressStyle::with_template("{prefix} [{bar:40}] {pos}/{len} runs and maps ({elapsed})")
             .unwrap_or_else(|_| ProgressStyle::default_bar())
             .progress_chars("=> "),
     );
@@ -126,9 +130,9 @@ fn reproduce_task(args: &ReproduceArgs) -> Result<ExitCode> {
     let _ = reproduction.files(&info)?;
     let total = started.elapsed();
     info.run_time = format!(
-        "{} from reading the map to the last file built ({} runs in {}; release build, {} threads)",
+        "{} from reading the map to the last file built ({} in {}; release build, {} threads)",
         seconds(total),
-        config.total_runs(),
+        work(&config),
         seconds(runs_time),
         threads()
     );
@@ -139,9 +143,9 @@ fn reproduce_task(args: &ReproduceArgs) -> Result<ExitCode> {
         if differences.is_empty() {
             let checked = files.iter().filter(|f| f.checked).count();
             println!(
-                "xtask: {} matches: {checked} files, every number as printed ({} runs, {})",
+                "xtask: {} matches: {checked} files, every number as printed ({}, {})",
                 out.display(),
-                config.total_runs(),
+                work(&config),
                 seconds(started.elapsed())
             );
             return Ok(ExitCode::SUCCESS);
@@ -166,10 +170,10 @@ fn reproduce_task(args: &ReproduceArgs) -> Result<ExitCode> {
 
     write_files(&out, &files)?;
     println!(
-        "xtask: wrote {} files to {} ({} runs; {})",
+        "xtask: wrote {} files to {} ({}; {})",
         files.len(),
         out.display(),
-        config.total_runs(),
+        work(&config),
         info.run_time
     );
     Ok(ExitCode::SUCCESS)
@@ -186,6 +190,14 @@ fn write_files(out: &Path, files: &[OutputFile]) -> Result<()> {
             .with_context(|| format!("cannot write {}", path.display()))?;
     }
     Ok(())
+}
+
+/// What a reproduction runs: "180 runs and 60 random maps".
+fn work(config: &ReproduceConfig) -> String {
+    match config.study_maps() {
+        0 => format!("{} runs", config.total_runs()),
+        maps => format!("{} runs and {maps} random maps", config.total_runs()),
+    }
 }
 
 fn seconds(d: Duration) -> String {

@@ -1,5 +1,6 @@
 //! Line charts as SVG text, drawn with plotters' SVG backend: panels of lines with
-//! optional shaded bands (the paper's Figs. 5–8).
+//! optional shaded bands and dots (the paper's Figs. 5–8, and the random-corridor
+//! study's scatter).
 //!
 //! No font files are needed: with no plotters font feature enabled, plotters lays text
 //! out with a fixed per-character width estimate and the SVG backend writes `<text>`
@@ -71,6 +72,19 @@ pub struct Band {
     pub points: Vec<(f64, f64, f64)>,
 }
 
+/// Points drawn as dots (a scatter series).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Dots {
+    /// Its legend entry (empty: none).
+    pub label: String,
+    /// Its colour.
+    pub color: Rgb,
+    /// Its points `(x, y)`.
+    pub points: Vec<(f64, f64)>,
+    /// Dot radius in pixels.
+    pub radius: u32,
+}
+
 /// Where a panel's legend sits.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum LegendAt {
@@ -100,6 +114,8 @@ pub struct Panel {
     pub bands: Vec<Band>,
     /// Lines, drawn over the bands in order.
     pub lines: Vec<Line>,
+    /// Dots, drawn over the lines in order.
+    pub dots: Vec<Dots>,
     /// Where the legend sits.
     pub legend: LegendAt,
 }
@@ -199,6 +215,22 @@ fn draw_panel(area: &Area<'_>, panel: &Panel) -> Result<(), DrawingAreaErrorKind
             });
         }
     }
+    for dots in &panel.dots {
+        let (r, g, b) = dots.color;
+        let style = RGBColor(r, g, b).filled();
+        let radius = dots.radius;
+        let drawn = chart.draw_series(
+            dots.points
+                .iter()
+                .map(|&(x, y)| Circle::new((x, clamp(y)), radius, style)),
+        )?;
+        if !dots.label.is_empty() {
+            labelled = true;
+            drawn
+                .label(dots.label.as_str())
+                .legend(move |(x, y)| Circle::new((x + 11, y), radius, style));
+        }
+    }
     if labelled {
         chart
             .configure_series_labels()
@@ -247,6 +279,12 @@ mod tests {
                 Line::dashed("", (0, 0, 200), vec![(0.0, -3.0), (10.0, 0.2)]),
             ],
             legend: LegendAt::LowerRight,
+            dots: vec![Dots {
+                label: "dots".into(),
+                color: (0, 120, 0),
+                points: vec![(2.0, 0.4), (8.0, 9.0)],
+                radius: 3,
+            }],
         }
     }
 
@@ -258,6 +296,8 @@ mod tests {
         assert!(svg.contains("iteration"));
         assert!(svg.contains("median &amp; co"));
         assert!(svg.contains("<polygon") || svg.contains("<path"));
+        assert!(svg.contains("<circle"));
+        assert!(svg.contains("dots"));
     }
 
     #[test]

@@ -8,13 +8,14 @@ use rcpso_geometry::Point;
 use rcpso_optimizer::{AcsConfig, Boundary, CrossoverOperator, CrossoverPartner, PsoConfig};
 use serde::Serialize;
 
-use crate::chart::{Band, LegendAt, Line, Panel, Rgb, chart_svg};
+use crate::chart::{Band, Dots, LegendAt, Line, Panel, Rgb, chart_svg};
 use crate::figure::{MapFigure, Stroke};
 use crate::record::{Curves, OPTIMUM_TOLERANCE, ScenarioRecord};
 use crate::reproduce::{
     GridOptimum, PublishedRow, ReproduceConfig, ReproduceError, Reproduction, ScenarioResult,
     TABLE_I, TABLE_II, ids, published_stable,
 };
+use crate::study::{CorridorTrial, SizeClass, Study};
 
 /// Lines carrying this marker (run time, machine) are left out by [`compare`].
 pub const UNCHECKED: &str = "<!-- unchecked -->";
@@ -47,6 +48,15 @@ pub struct OutputFile {
 /// Where the figures go, relative to the output folder.
 pub const FIGURES: &str = "figures";
 
+/// The random-corridor study's trials, relative to the output folder.
+pub const STUDY_CSV: &str = "random-corridors.csv";
+
+/// The random-corridor study's scatter (gap against links), under [`FIGURES`].
+pub const STUDY_FIGURE: &str = "random-corridors.svg";
+
+/// The heading of the random-corridor section of `REPORT.md`.
+pub const STUDY_HEADING: &str = "## Beyond the paper: RCPSO on random corridors";
+
 const RED: Rgb = (214, 40, 40);
 const BLUE: Rgb = (29, 78, 216);
 const GREEN: Rgb = (42, 157, 143);
@@ -74,7 +84,7 @@ impl Reproduction {
             contents,
             checked: false,
         };
-        Ok(vec![
+        let mut files = vec![
             text("REPORT.md", self.report_md(info)?),
             text("table1.csv", self.table1_csv()?),
             text("table2.csv", self.table2_csv()?),
@@ -89,7 +99,15 @@ impl Reproduction {
             figure("fig6-weights.svg", self.fig6()?),
             figure("fig7-algorithms.svg", self.fig7()?),
             figure("fig8-e-d.svg", self.fig8()?),
-        ])
+        ];
+        if let Some(study) = &self.study {
+            files.push(text(STUDY_CSV, study_csv(study)));
+            files.push(figure(
+                STUDY_FIGURE,
+                study_figure(study, self.paper_study())?,
+            ));
+        }
+        Ok(files)
     }
 
     fn weight_results(&self) -> Result<[&ScenarioResult; 3], ReproduceError> {
@@ -257,6 +275,7 @@ impl Reproduction {
             grid_optimum: &'a Option<GridOptimum>,
             global: &'a rcpso_graph::GlobalPath,
             scenarios: Vec<&'a ScenarioRecord>,
+            random_corridors: Option<&'a Study>,
         }
         let records = Records {
             map: self.setup.map.name.as_deref(),
@@ -268,6 +287,7 @@ impl Reproduction {
             grid_optimum: &self.grid_optimum,
             global: &self.setup.global,
             scenarios: self.results.iter().map(|r| &r.record).collect(),
+            random_corridors: self.study.as_ref(),
         };
         let mut s = serde_json::to_string_pretty(&records)?;
         s.push('\n');
@@ -369,6 +389,7 @@ impl Reproduction {
             y_range: (0.0, 1.0),
             bands: vec![],
             lines,
+            dots: vec![],
             legend: LegendAt::UpperRight,
         };
         Ok(chart_svg(
@@ -826,9 +847,89 @@ impl Reproduction {
              is {:.3} where the paper prints 0.\n",
             acs.record.best.p.get(6).copied().unwrap_or(f64::NAN)
         );
+        self.study_md(&mut s);
         self.settings_md(&mut s, info);
         self.figures_md(&mut s);
         Ok(s)
+    }
+
+    /// Whether the study ran RCPSO with the paper's settings (those of Table I's ω1).
+    fn paper_study(&self) -> bool {
+        self.study.as_ref().is_some_and(|study| {
+            study.options.rcpso
+                == PsoConfig {
+                    inertia: rcpso_optimizer::Inertia::Constant { w: self.config.w1 },
+                    ..self.config.rcpso
+                }
+        })
+    }
+
+    fn study_md(&self, s: &mut String) {
+        let Some(study) = &self.study else {
+            return;
+        };
+        let o = &study.options;
+        let r = &o.rcpso;
+        let tol = format!("{} %", study.tolerance * 100.0);
+        let _ = writeln!(s, "{STUDY_HEADING}\n");
+        let paper = self.paper_study();
+        let _ = writeln!(
+            s,
+            "How far do the paper's settings carry beyond its nine links? {} random maps (the map \
+             generator's, `rcpso generate`, seeds 0..{}: {} to {} obstacles, rising evenly on a log \
+             scale; square bounds of side max(360, 36·√n) for n obstacles; a quarter of the \
+             obstacles concave), each decomposed by MAKLINK. The Dijkstra path of a map's network \
+             graph gives a corridor of 1 to {} links on {} maps ({} skipped: a corridor with no \
+             link or more than {} links). In each corridor, one RCPSO run with {} ({} particles, \
+             {} iterations, c1 = {}, c2 = {}, {}, the crossover below; the map's seed as the RCPSO \
+             seed) against the corridor's exact optimum (funnel algorithm). The gap is (RCPSO − \
+             exact) / exact; *within* means a gap of at most {tol}, ten times the tolerance of the \
+             tables above. Every trial is in `{STUDY_CSV}`.\n",
+            o.maps,
+            o.maps.saturating_sub(1),
+            study.obstacles(0),
+            study.obstacles(o.maps.saturating_sub(1)),
+            o.max_links,
+            study.trials.len(),
+            study.skipped(),
+            o.max_links,
+            if paper {
+                "the paper's settings, as for Table I's ω1"
+            } else {
+                "settings other than the paper's"
+            },
+            r.particles,
+            r.iterations,
+            r.c1,
+            r.c2,
+            inertia_text(&r.inertia),
+        );
+        let _ = writeln!(
+            s,
+            "| Links | Trials | Within {tol} of the exact optimum | Median gap | Largest gap |"
+        );
+        let _ = writeln!(s, "|---|---|---|---|---|");
+        let row = |s: &mut String, name: String, c: &SizeClass| {
+            let within = (c.within * c.trials as f64).round() as usize;
+            let _ = writeln!(
+                s,
+                "| {name} | {} | {within}/{} ({:.0} %) | {} | {} |",
+                c.trials,
+                c.trials,
+                c.within * 100.0,
+                gap_percent(c.median_gap),
+                gap_percent(c.max_gap)
+            );
+        };
+        for c in &study.classes {
+            row(s, format!("{}–{}", c.min_links, c.max_links), c);
+        }
+        if let Some(all) = &study.overall {
+            row(s, format!("all (1–{})", all.max_links), all);
+        }
+        let _ = writeln!(s);
+        let _ = writeln!(s, "{}\n", study_reading(study, &tol, paper));
+        let _ = writeln!(s, "![Random corridors]({FIGURES}/{STUDY_FIGURE})\n");
     }
 
     fn settings_md(&self, s: &mut String, info: &RunInfo) {
@@ -946,6 +1047,12 @@ impl Reproduction {
         ] {
             let _ = writeln!(s, "- [{what}]({FIGURES}/{name})");
         }
+        if self.study.is_some() {
+            let _ = writeln!(
+                s,
+                "- [Beyond the paper: RCPSO's gap on random corridors]({FIGURES}/{STUDY_FIGURE})"
+            );
+        }
         let _ = writeln!(s);
         let _ = writeln!(s, "![Fig. 8](figures/fig8-e-d.svg)\n");
         let _ = writeln!(
@@ -953,12 +1060,219 @@ impl Reproduction {
             "Data: `table1.csv`, `table2.csv` (the tables), `runs.csv` (every run), \
              `convergence.csv` (best length so far per iteration: median, quartiles, min, max over \
              seeds, and the best run), `e_d.csv` (E and D per iteration), `records.json` (all \
-             settings and records)."
+             settings and records){}.",
+            if self.study.is_some() {
+                format!(
+                    ", `{STUDY_CSV}` (the random-corridor study: seed, obstacles, links, RCPSO's \
+                     length, the exact optimum, the relative gap)"
+                )
+            } else {
+                String::new()
+            }
         );
     }
 }
 
 // ----- helpers -----
+
+/// A relative gap as a percentage with 3 decimals ("0.009 %").
+fn gap_percent(gap: f64) -> String {
+    format!("{} %", unsigned_zero(format!("{:.3}", gap * 100.0)))
+}
+
+/// `within` of `c` as a count, "w/n".
+fn within_count(c: &SizeClass) -> String {
+    format!(
+        "{}/{}",
+        (c.within * c.trials as f64).round() as usize,
+        c.trials
+    )
+}
+
+/// The reading of the study: what its numbers say, in one paragraph.
+fn study_reading(study: &Study, tol: &str, paper: bool) -> String {
+    let (Some(first), Some(last)) = (study.classes.first(), study.classes.last()) else {
+        return "**Reading.** No map gave a corridor: there is nothing to read.".into();
+    };
+    let settings = if paper {
+        "the paper's settings"
+    } else {
+        "these settings"
+    };
+    let span = |c: &SizeClass| format!("{}–{} links", c.min_links, c.max_links);
+    let mut s = format!(
+        "**Reading.** With {settings}, {} corridors of {} end within {tol} of the exact \
+         optimum (median gap {}).",
+        within_count(first).replacen('/', " of the ", 1),
+        span(first),
+        gap_percent(first.median_gap)
+    );
+    let rest: Vec<String> = study.classes[1..]
+        .iter()
+        .map(|c| {
+            format!(
+                "{} at {} (median gap {})",
+                within_count(c),
+                span(c),
+                gap_percent(c.median_gap)
+            )
+        })
+        .collect();
+    if !rest.is_empty() {
+        let trend = if last.within < first.within && last.median_gap > first.median_gap {
+            "RCPSO degrades quickly as the dimension grows"
+        } else {
+            "RCPSO does not degrade with the dimension here"
+        };
+        let _ = write!(s, " {trend}: {}.", rest.join(", "));
+    }
+    let within: Vec<&CorridorTrial> = study
+        .trials
+        .iter()
+        .filter(|t| t.gap() <= study.tolerance)
+        .collect();
+    match within.iter().map(|t| t.links).max() {
+        Some(most) => {
+            let beyond_ten = study.trials.iter().filter(|t| t.links > 10).count();
+            let within_beyond_ten = within.iter().filter(|t| t.links > 10).count();
+            let _ = write!(
+                s,
+                " The largest corridor solved within {tol} has {most} links; of the {beyond_ten} \
+                 corridors of more than 10 links, {within_beyond_ten} end within {tol}."
+            );
+        }
+        None => {
+            let _ = write!(s, " No corridor is solved within {tol}.");
+        }
+    }
+    let excess: Vec<f64> = study
+        .trials
+        .iter()
+        .filter(|t| (last.min_links..=last.max_links).contains(&t.links))
+        .map(|t| t.rcpso - t.exact)
+        .collect();
+    if let Some(m) = crate::record::median(&excess) {
+        let _ = write!(
+            s,
+            " On the corridors of {}, RCPSO's paths are a median {m:.1} m longer than the optimum.",
+            span(last)
+        );
+    }
+    let _ = write!(
+        s,
+        " The swarm's size and its iterations are fixed whatever the dimension: enough for the \
+         paper's nine-link corridor (Table I), they are not for tens of links, so the accuracy \
+         the paper reports does not carry over to larger maps with its settings (larger swarms \
+         or more iterations are not tried here). One run per map and {} to {} maps per class: \
+         the shares are coarse.",
+        study.classes.iter().map(|c| c.trials).min().unwrap_or(0),
+        study.classes.iter().map(|c| c.trials).max().unwrap_or(0)
+    );
+    s
+}
+
+/// An inertia schedule in words.
+fn inertia_text(inertia: &rcpso_optimizer::Inertia) -> String {
+    match *inertia {
+        rcpso_optimizer::Inertia::Constant { w } => format!("ω = {w} (constant)"),
+        rcpso_optimizer::Inertia::Linear { w_min, w_max } => {
+            format!("linear ω (Eq. 10, {w_min} → {w_max})")
+        }
+        rcpso_optimizer::Inertia::Exponential { w_min, w_max } => {
+            format!("exponential ω (Eq. 11, {w_min} … {w_max})")
+        }
+    }
+}
+
+/// The study's scatter: each trial's gap (in %) against its corridor's links, within
+/// the tolerance or above it, with the tolerance as a dashed line.
+fn study_figure(study: &Study, paper: bool) -> Result<String, crate::chart::ChartError> {
+    let point = |t: &&CorridorTrial| (t.links as f64, t.gap().max(0.0) * 100.0);
+    let (within, above): (Vec<&CorridorTrial>, Vec<&CorridorTrial>) = study
+        .trials
+        .iter()
+        .partition(|t| t.gap() <= study.tolerance);
+    let top = study
+        .trials
+        .iter()
+        .map(|t| t.gap() * 100.0)
+        .fold(study.tolerance * 200.0, f64::max)
+        * 1.08;
+    let x_top = study.options.max_links.max(1) as f64 + 1.0;
+    let tol = format!("{} %", study.tolerance * 100.0);
+    let panel = Panel {
+        title: String::new(),
+        x_label: "links in the Dijkstra corridor (dimension)".into(),
+        y_label: "gap to the exact optimum (%)".into(),
+        x_range: (0.0, x_top),
+        y_range: (0.0, top),
+        bands: vec![],
+        lines: vec![Line::dashed(
+            format!("{tol} of the exact optimum"),
+            BLACK,
+            vec![
+                (0.0, study.tolerance * 100.0),
+                (x_top, study.tolerance * 100.0),
+            ],
+        )],
+        dots: vec![
+            Dots {
+                label: format!("within {tol} ({})", within.len()),
+                color: GREEN,
+                points: within.iter().map(point).collect(),
+                radius: 4,
+            },
+            Dots {
+                label: format!("more than {tol} above ({})", above.len()),
+                color: RED,
+                points: above.iter().map(point).collect(),
+                radius: 4,
+            },
+        ],
+        legend: LegendAt::UpperLeft,
+    };
+    chart_svg(
+        &format!(
+            "Beyond the paper: RCPSO ({}) on the Dijkstra corridors of {} random maps",
+            if paper {
+                "the paper's settings"
+            } else {
+                "other settings"
+            },
+            study.options.maps
+        ),
+        &[panel],
+        (1, 1),
+        (900, 540),
+    )
+}
+
+/// One row per trial: seed, obstacles, links, RCPSO's length, the exact optimum and the
+/// relative gap between them.
+fn study_csv(study: &Study) -> String {
+    let mut s = String::from("seed,obstacles,links,rcpso,exact,gap\n");
+    for t in &study.trials {
+        let _ = writeln!(
+            s,
+            "{},{},{},{:.6},{:.6},{}",
+            t.seed,
+            t.obstacles,
+            t.links,
+            t.rcpso,
+            t.exact,
+            unsigned_zero(format!("{:.8}", t.gap()))
+        );
+    }
+    s
+}
+
+/// `text` (a number) without the sign of a negative zero ("-0.000" → "0.000").
+fn unsigned_zero(text: String) -> String {
+    match text.strip_prefix('-') {
+        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
+        _ => text,
+    }
+}
 
 fn stats_header(first: &str) -> String {
     let mut s = format!(
@@ -1222,6 +1536,7 @@ fn convergence_panel(
         y_range,
         bands,
         lines,
+        dots: vec![],
         legend: LegendAt::UpperRight,
     }
 }
@@ -1247,6 +1562,7 @@ fn curve_panel(
                 Line::solid(r.scenario.label.clone(), color, series(pick(&r.curves)))
             })
             .collect(),
+        dots: vec![],
         legend: LegendAt::UpperRight,
     }
 }

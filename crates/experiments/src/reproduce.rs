@@ -16,6 +16,7 @@ use crate::error::ExperimentError;
 use crate::plan::{Algorithm, CorridorChoice, PlanSettings};
 use crate::record::{Curves, ScenarioRecord};
 use crate::scenario::{Execution, Run, Scenario, Setup, run_scenario};
+use crate::study::{Study, StudyOptions};
 
 /// A row of the paper's Table I or II: the printed length and p vector.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -47,7 +48,7 @@ pub const TABLE_I: [PublishedRow; 3] = [
     },
 ];
 
-/// Table II: Dijkstra, basic PSO, ACS (from the paper's reference [18]) and RCPSO.
+/// Table II: Dijkstra, basic PSO, ACS (from the paper's reference \[18\]) and RCPSO.
 pub const TABLE_II: [PublishedRow; 4] = [
     PublishedRow {
         name: "Dijkstra",
@@ -121,6 +122,8 @@ pub struct ReproduceConfig {
     pub w_min: f64,
     /// ω_max of Eq. 10 and 11 (our assumption).
     pub w_max: f64,
+    /// Beyond the paper: the random-corridor study ([`crate::study`]); `None` skips it.
+    pub study: Option<StudyOptions>,
 }
 
 impl Default for ReproduceConfig {
@@ -133,6 +136,7 @@ impl Default for ReproduceConfig {
             w1: rcpso_optimizer::inertia::PAPER_W,
             w_min: rcpso_optimizer::inertia::DEFAULT_W_MIN,
             w_max: rcpso_optimizer::inertia::DEFAULT_W_MAX,
+            study: Some(StudyOptions::default()),
         }
     }
 }
@@ -226,6 +230,16 @@ impl ReproduceConfig {
     /// Runs in all: scenarios × seeds.
     pub fn total_runs(&self) -> u64 {
         self.scenarios().len() as u64 * self.runs
+    }
+
+    /// Maps of the random-corridor study (0 without it).
+    pub fn study_maps(&self) -> u64 {
+        self.study.map_or(0, |s| s.maps)
+    }
+
+    /// How often [`reproduce`] calls `progress`: once per run and once per study map.
+    pub fn progress_steps(&self) -> u64 {
+        self.total_runs() + self.study_maps()
     }
 }
 
@@ -333,6 +347,9 @@ pub struct Reproduction {
     pub results: Vec<ScenarioResult>,
     /// The best path on ACS's grid in the Dijkstra corridor.
     pub grid_optimum: Option<GridOptimum>,
+    /// Beyond the paper: RCPSO on random corridors (`None` when
+    /// [`ReproduceConfig::study`] is).
+    pub study: Option<Study>,
 }
 
 impl Reproduction {
@@ -355,7 +372,9 @@ impl Reproduction {
 }
 
 /// Runs every scenario of `config` on `setup` (each scenario's seeds as `execution`
-/// says), calling `progress` after each finished run.
+/// says), then the random-corridor study if `config` asks for it (its maps always in
+/// parallel: each trial is deterministic), calling `progress` after each finished run
+/// and each finished map ([`ReproduceConfig::progress_steps`] calls in all).
 ///
 /// # Errors
 /// [`ReproduceError::NoRuns`] for `runs = 0`; [`ReproduceError::Experiment`] when a
@@ -383,11 +402,16 @@ pub fn reproduce(
         });
     }
     let grid_optimum = grid_optimum(&setup.dijkstra.corridor, config.acs.points);
+    let study = config
+        .study
+        .map(|options| Study::run(options, |_| progress()))
+        .transpose()?;
     Ok(Reproduction {
         config: *config,
         setup,
         results,
         grid_optimum,
+        study,
     })
 }
 
@@ -456,6 +480,8 @@ mod tests {
             ]
         );
         assert_eq!(c.total_runs(), 180);
+        assert_eq!(c.study, Some(StudyOptions::default()));
+        assert_eq!(c.progress_steps(), 240);
         assert_eq!(s[0].settings.pso.inertia, Inertia::Constant { w: 0.28 });
         assert_eq!(s[3].settings.swarm(), PsoConfig::basic());
         assert_eq!(s[3].settings.pso.crossover, None);

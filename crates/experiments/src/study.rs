@@ -137,35 +137,103 @@ pub struct SizeClass {
     pub within: f64,
     /// Median relative gap to the exact optimum.
     pub median_gap: f64,
+    /// Largest relative gap.
+    pub max_gap: f64,
 }
 
-/// Trials grouped by corridor size (1–5, 6–10, 11–25, 26–50, 51–100 links), with the
-/// share within `tolerance` (relative) of the exact optimum; empty classes left out.
+/// The corridor sizes [`by_size`] groups by: 1–5, 6–10, 11–25, 26–50, 51–100 links.
+pub const SIZE_CLASSES: [(usize, usize); 5] = [(1, 5), (6, 10), (11, 25), (26, 50), (51, 100)];
+
+/// Trials grouped by corridor size ([`SIZE_CLASSES`]), with the share within
+/// `tolerance` (relative) of the exact optimum; empty classes left out.
 pub fn by_size(trials: &[CorridorTrial], tolerance: f64) -> Vec<SizeClass> {
-    const BUCKETS: [(usize, usize); 5] = [(1, 5), (6, 10), (11, 25), (26, 50), (51, 100)];
-    BUCKETS
+    SIZE_CLASSES
         .iter()
-        .filter_map(|&(lo, hi)| {
-            let mut gaps: Vec<f64> = trials
-                .iter()
-                .filter(|t| (lo..=hi).contains(&t.links))
-                .map(CorridorTrial::gap)
-                .collect();
-            if gaps.is_empty() {
-                return None;
-            }
-            gaps.sort_by(f64::total_cmp);
-            let within = gaps.iter().filter(|&&g| g <= tolerance).count();
-            let median = gaps[gaps.len() / 2];
-            Some(SizeClass {
-                min_links: lo,
-                max_links: hi,
-                trials: gaps.len(),
-                within: within as f64 / gaps.len() as f64,
-                median_gap: median,
-            })
-        })
+        .filter_map(|&(lo, hi)| size_class(trials, lo, hi, tolerance))
         .collect()
+}
+
+/// The trials of `min_links..=max_links` links as a [`SizeClass`]; `None` when there
+/// are none. The median gap is the mean of the middle two for an even count.
+pub fn size_class(
+    trials: &[CorridorTrial],
+    min_links: usize,
+    max_links: usize,
+    tolerance: f64,
+) -> Option<SizeClass> {
+    let gaps: Vec<f64> = trials
+        .iter()
+        .filter(|t| (min_links..=max_links).contains(&t.links))
+        .map(CorridorTrial::gap)
+        .collect();
+    let median_gap = crate::record::median(&gaps)?;
+    let within = gaps.iter().filter(|&&g| g <= tolerance).count();
+    Some(SizeClass {
+        min_links,
+        max_links,
+        trials: gaps.len(),
+        within: within as f64 / gaps.len() as f64,
+        median_gap,
+        max_gap: gaps.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+    })
+}
+
+/// The study's yardstick: a trial counts as *within* when RCPSO ends within this
+/// relative tolerance of the exact optimum, 0.1 % (issue 4).
+pub const STUDY_TOLERANCE: f64 = 1e-3;
+
+/// The study as the reproduction reports it: its options, every trial and the trials
+/// by corridor size within [`STUDY_TOLERANCE`].
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Study {
+    /// What was tried.
+    pub options: StudyOptions,
+    /// The tolerance the classes are judged with.
+    pub tolerance: f64,
+    /// Every trial, in seed order (maps whose corridor was skipped have none).
+    pub trials: Vec<CorridorTrial>,
+    /// The trials by corridor size.
+    pub classes: Vec<SizeClass>,
+    /// All trials as one class (1 to [`StudyOptions::max_links`] links); `None` when
+    /// there are no trials.
+    pub overall: Option<SizeClass>,
+}
+
+impl Study {
+    /// The study of `trials` found under `options`, judged within [`STUDY_TOLERANCE`].
+    pub fn new(options: StudyOptions, trials: Vec<CorridorTrial>) -> Self {
+        let tolerance = STUDY_TOLERANCE;
+        Study {
+            options,
+            tolerance,
+            classes: by_size(&trials, tolerance),
+            overall: size_class(&trials, 1, options.max_links, tolerance),
+            trials,
+        }
+    }
+
+    /// Runs [`random_corridors`] under `options` (calling `progress` after each map) and
+    /// makes the [`Study`] of its trials.
+    ///
+    /// # Errors
+    /// As [`random_corridors`].
+    pub fn run(
+        options: StudyOptions,
+        progress: impl Fn(u64) + Sync,
+    ) -> Result<Self, ExperimentError> {
+        Ok(Study::new(options, random_corridors(&options, progress)?))
+    }
+
+    /// Maps whose corridor was skipped (empty, or more than
+    /// [`StudyOptions::max_links`] links).
+    pub fn skipped(&self) -> u64 {
+        self.options.maps.saturating_sub(self.trials.len() as u64)
+    }
+
+    /// The obstacle count of map `seed` (what [`trial`] generates).
+    pub fn obstacles(&self, seed: u64) -> usize {
+        obstacle_count(seed, &self.options)
+    }
 }
 
 #[cfg(test)]

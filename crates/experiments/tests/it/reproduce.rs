@@ -5,11 +5,14 @@ use std::sync::LazyLock;
 
 use rcpso_experiments::plan::{CorridorChoice, PlanSettings};
 use rcpso_experiments::record::{Curves, ScenarioRecord};
-use rcpso_experiments::report::{OutputFile, RunInfo, UNCHECKED, compare};
+use rcpso_experiments::report::{
+    OutputFile, RunInfo, STUDY_CSV, STUDY_HEADING, UNCHECKED, compare,
+};
 use rcpso_experiments::reproduce::{
     Counter, ReproduceConfig, ReproduceError, Reproduction, TABLE_I, TABLE_II, ids, reproduce,
 };
 use rcpso_experiments::scenario::{Execution, Setup, run_scenario};
+use rcpso_experiments::study::{STUDY_TOLERANCE, Study, StudyOptions};
 use rcpso_geometry::{Map, MapOptions};
 
 fn root() -> PathBuf {
@@ -132,6 +135,9 @@ fn report_shows_every_published_number() {
     for heading in [
         "## Table I\n",
         "## Table II\n",
+        STUDY_HEADING,
+        "| 51–100 | ",
+        "**Reading.**",
         "ω_min = 0.1, ω_max = 0.9",
         "BLX-α",
     ] {
@@ -223,4 +229,94 @@ fn no_seeds_is_an_error() {
         reproduce(setup(), &config, Execution::Sequential, &|| {}),
         Err(ReproduceError::NoRuns)
     ));
+}
+
+#[test]
+fn the_study_is_in_the_reproduction() {
+    let (r, files) = &*DEFAULT;
+    let study = r.study.as_ref().unwrap();
+    assert_eq!(study.options, StudyOptions::default());
+    assert_eq!(study.tolerance, STUDY_TOLERANCE);
+    assert_eq!(study.skipped() + study.trials.len() as u64, 60);
+    assert!(study.trials.len() >= 50, "most maps give a corridor");
+    assert_eq!(
+        study.classes.iter().map(|c| c.trials).sum::<usize>(),
+        study.trials.len()
+    );
+    assert!(study.trials.windows(2).all(|w| w[0].seed < w[1].seed));
+    for t in &study.trials {
+        assert!((1..=100).contains(&t.links), "{t:?}");
+        assert!(
+            t.rcpso >= t.exact - 1e-9,
+            "RCPSO below the exact optimum: {t:?}"
+        );
+    }
+    let csv = &files.iter().find(|f| f.path == STUDY_CSV).unwrap();
+    assert!(csv.checked);
+    let mut lines = csv.contents.lines();
+    assert_eq!(lines.next(), Some("seed,obstacles,links,rcpso,exact,gap"));
+    assert_eq!(lines.count(), study.trials.len());
+    // The small corridors are solved, the large ones are not (the section's reading).
+    let (first, last) = (&study.classes[0], study.classes.last().unwrap());
+    assert!(first.within > last.within);
+}
+
+/// The 1-based line range of the study's section in `report`.
+fn study_section(report: &str) -> std::ops::Range<usize> {
+    let lines: Vec<&str> = report.lines().collect();
+    let start = lines.iter().position(|l| *l == STUDY_HEADING).unwrap();
+    let end = lines[start + 1..]
+        .iter()
+        .position(|l| l.starts_with("## "))
+        .map_or(lines.len(), |i| start + 1 + i);
+    start + 1..end + 1
+}
+
+#[test]
+fn changing_a_study_setting_makes_the_check_fail_for_its_section() {
+    let (default, _) = &*DEFAULT;
+    // RCPSO with half the paper's iterations on the random corridors.
+    let mut options = StudyOptions::default();
+    options.rcpso.iterations = 100;
+    let mut changed = default.clone();
+    changed.config.study = Some(options);
+    changed.study = Some(Study::run(options, |_| {}).unwrap());
+    let differences = compare(&changed.files(&info()).unwrap(), &committed);
+    assert!(differences.iter().any(|d| d.file == STUDY_CSV));
+    assert!(differences.iter().any(|d| d.file == "records.json"));
+    let report = committed("REPORT.md").unwrap();
+    let section = study_section(&report);
+    let in_report: Vec<usize> = differences
+        .iter()
+        .filter(|d| d.file == "REPORT.md")
+        .filter_map(|d| d.line)
+        .collect();
+    assert!(
+        in_report.iter().any(|l| section.contains(l)),
+        "no difference in the study's section {section:?}: {in_report:?}"
+    );
+    assert!(
+        in_report.iter().all(|l| section.contains(l)),
+        "the paper's sections changed too: {in_report:?}"
+    );
+    // The table rows themselves (trials, share, median gap) are compared.
+    assert!(differences.iter().any(|d| {
+        d.file == "REPORT.md"
+            && d.committed
+                .as_deref()
+                .is_some_and(|l| l.starts_with("| ") && l.contains(" %) | "))
+    }));
+    // Without the study, its file and section are gone, and the check fails.
+    let mut without = default.clone();
+    without.config.study = None;
+    without.study = None;
+    let files = without.files(&info()).unwrap();
+    assert!(files.iter().all(|f| f.path != STUDY_CSV));
+    let report = &files
+        .iter()
+        .find(|f| f.path == "REPORT.md")
+        .unwrap()
+        .contents;
+    assert!(!report.contains(STUDY_HEADING));
+    assert!(!compare(&files, &committed).is_empty());
 }
