@@ -12,7 +12,9 @@
 //!   published numbers;
 //! - [`report`]: a reproduction as files (`REPORT.md`, CSV, JSON, SVG) and the
 //!   comparison behind `cargo xtask reproduce --check`;
-//! - [`chart`]: line charts with plotters' SVG backend (Figs. 5–8).
+//! - [`chart`]: line charts with plotters' SVG backend (Figs. 5–8);
+//! - [`study`]: beyond the paper, RCPSO against the exact optimum on the Dijkstra
+//!   corridors of random maps, by corridor size.
 //!
 //! Nothing here writes files or prints: the command line and `cargo xtask` do.
 #![cfg_attr(
