@@ -170,9 +170,20 @@ fn better(a: f64, b: f64) -> bool {
 /// The random factors r1, r2 of Eq. 1 come from 16 random bits each (65,536 equally
 /// spaced levels, midpoints): a quarter of the random bytes of 53-bit draws, which would
 /// otherwise dominate the run time, and no measurable effect on the search.
-#[inline]
+#[inline(always)]
 fn unit16(bits: u16) -> f64 {
-    (f64::from(bits) + 0.5) * (1.0 / 65536.0)
+    level(bits) * UNIT16
+}
+
+/// The spacing of [`unit16`]'s levels, 2^-16.
+const UNIT16: f64 = 1.0 / 65536.0;
+
+/// `unit16(bits) / UNIT16`. Since multiplying by a power of two is exact,
+/// `(c · UNIT16) · level(bits)` is bit for bit `c · unit16(bits)` (barring subnormals): the
+/// hot loops pre-scale their coefficients and save a multiplication per random factor.
+#[inline(always)]
+fn level(bits: u16) -> f64 {
+    f64::from(bits) + 0.5
 }
 
 /// A particle swarm: the state and buffers of a [`PsoConfig`] run.
@@ -203,6 +214,8 @@ pub struct ParticleSwarm {
     /// `gb`, `vmax`, `lower` and `upper` repeated once per particle, so that Eq. 1 runs as
     /// one flat loop over all coordinates of the swarm.
     gb_rows: Vec<f64>,
+    /// `gb` changed since `gb_rows` was last tiled.
+    gb_rows_stale: bool,
     vmax_rows: Vec<f64>,
     lower_rows: Vec<f64>,
     upper_rows: Vec<f64>,
@@ -234,6 +247,7 @@ impl ParticleSwarm {
             gb: Vec::new(),
             gb_cost: f64::NAN,
             gb_rows: Vec::new(),
+            gb_rows_stale: true,
             vmax_rows: Vec::new(),
             lower_rows: Vec::new(),
             upper_rows: Vec::new(),
@@ -279,8 +293,25 @@ impl ParticleSwarm {
         self.gb_cost = self.pb_cost[best];
         self.gb
             .copy_from_slice(&self.pb[best * self.d..(best + 1) * self.d]);
-        for row in self.gb_rows.chunks_exact_mut(self.d) {
-            row.copy_from_slice(&self.gb);
+        self.gb_rows_stale = true;
+    }
+
+    /// Repeats `gb` once per particle in `gb_rows`, if it changed since the last time:
+    /// at most once per use instead of once per improvement, and by doubling (about
+    /// log2(n) copies instead of n).
+    fn tile_global_best(&mut self) {
+        if !self.gb_rows_stale {
+            return;
+        }
+        self.gb_rows_stale = false;
+        let d = self.d;
+        let rows = &mut self.gb_rows;
+        rows[..d].copy_from_slice(&self.gb);
+        let mut filled = d;
+        while filled < rows.len() {
+            let count = filled.min(rows.len() - filled);
+            rows.copy_within(..count, filled);
+            filled += count;
         }
     }
 
@@ -295,6 +326,52 @@ impl ParticleSwarm {
         if let CrossoverOperator::Blend { .. } = cx.operator {
             rng.fill(&mut self.r[..n * d]);
         }
+        if let (CrossoverOperator::Blend { alpha }, CrossoverPartner::GlobalBest) =
+            (cx.operator, cx.partner)
+        {
+            self.blend_with_global_best(alpha);
+        } else {
+            self.cross_row_by_row(cx, rng);
+        }
+        problem.cost_batch(&self.child, &mut self.child_cost);
+        let mut improved = false;
+        for i in 0..n {
+            if better(self.child_cost[i], self.pb_cost[i]) {
+                self.pb_cost[i] = self.child_cost[i];
+                self.pb[i * d..(i + 1) * d].copy_from_slice(&self.child[i * d..(i + 1) * d]);
+                improved |= better(self.child_cost[i], self.gb_cost);
+            }
+        }
+        if improved {
+            self.refresh_global_best();
+        }
+        n as u64
+    }
+
+    /// BLX-α of every personal best with the global best (the default crossover), as
+    /// one flat loop over all coordinates of the swarm, `u` already in `r[..n·d]`.
+    fn blend_with_global_best(&mut self, alpha: f64) {
+        self.tile_global_best();
+        let m = self.n * self.d;
+        // (1 + 2α)·spread·unit16(u), as (1 + 2α)·2^-16·spread·level(u): the same bits.
+        let width = (1.0 + 2.0 * alpha) * UNIT16;
+        let child = &mut self.child[..m];
+        let (pb, gb, us) = (&self.pb[..m], &self.gb_rows[..m], &self.r[..m]);
+        let (lo, hi) = (&self.lower_rows[..m], &self.upper_rows[..m]);
+        for k in 0..m {
+            let (a, b) = (pb[k], gb[k]);
+            // `b − a` when `a ≤ b`, else `a − b`: the same bits as |a − b|.
+            let min = if a <= b { a } else { b };
+            let spread = (a - b).abs();
+            let y = min - alpha * spread + width * spread * level(us[k]);
+            child[k] = clamp(y, lo[k], hi[k]);
+        }
+    }
+
+    /// Every other operator and partner, particle by particle, `u` (BLX-α) already in
+    /// `r[..n·d]`.
+    fn cross_row_by_row(&mut self, cx: Crossover, rng: &mut ChaCha8Rng) {
+        let (n, d) = (self.n, self.d);
         for i in 0..n {
             let partner: &[f64] = match cx.partner {
                 CrossoverPartner::GlobalBest => &self.gb,
@@ -342,64 +419,109 @@ impl ParticleSwarm {
                 }
             }
         }
-        problem.cost_batch(&self.child, &mut self.child_cost);
-        let mut improved = false;
-        for i in 0..n {
-            if better(self.child_cost[i], self.pb_cost[i]) {
-                self.pb_cost[i] = self.child_cost[i];
-                self.pb[i * d..(i + 1) * d].copy_from_slice(&self.child[i * d..(i + 1) * d]);
-                improved |= better(self.child_cost[i], self.gb_cost);
-            }
-        }
-        if improved {
-            self.refresh_global_best();
-        }
-        n as u64
     }
 
-    /// Eq. 1 for every particle, then the boundary rule.
+    /// Eq. 1 for every particle, then the boundary rule: flat loops over all
+    /// coordinates of the swarm (the compiler packs them into vector instructions), in
+    /// blocks of [`MOVE_BLOCK`] coordinates so that re-sampling only revisits the rare
+    /// blocks where a coordinate left its bounds.
     fn move_particles(&mut self, t: usize, rng: &mut ChaCha8Rng) {
-        let d = self.d;
         let w = self.config.inertia.weight(t, self.config.iterations);
-        let (c1, c2) = (self.config.c1, self.config.c2);
+        let scaled = (w, self.config.c1 * UNIT16, self.config.c2 * UNIT16);
         rng.fill(&mut self.r[..]);
-        let (r1s, r2s) = self.r.split_at(self.n * d);
-        let coords = self
-            .x
-            .iter_mut()
-            .zip(self.v.iter_mut())
-            .zip(self.pb.iter().zip(&self.gb_rows))
-            .zip(r1s.iter().zip(r2s))
-            .zip(&self.vmax_rows);
-        for ((((xj, vj), (&p, &g)), (&a, &b)), &vm) in coords {
-            let vel = w * *vj + c1 * unit16(a) * (p - *xj) + c2 * unit16(b) * (g - *xj);
-            let vel = clamp(vel, -vm, vm);
-            *vj = vel;
-            *xj += vel;
-        }
-        let coords = self
-            .x
-            .iter_mut()
-            .zip(self.lower_rows.iter().zip(&self.upper_rows));
-        match self.config.boundary {
-            Boundary::Clamp => {
-                for (xj, (&lo, &hi)) in coords {
-                    *xj = clamp(*xj, lo, hi);
+        self.tile_global_best();
+        let m = self.n * self.d;
+        let (r1, r2) = self.r.split_at(m);
+        let limited = self.config.velocity_limit.is_some();
+        let mut start = 0;
+        while start < m {
+            let end = (start + MOVE_BLOCK).min(m);
+            let x = &mut self.x[start..end];
+            let v = &mut self.v[start..end];
+            let (pb, gb) = (&self.pb[start..end], &self.gb_rows[start..end]);
+            let (r1, r2) = (&r1[start..end], &r2[start..end]);
+            let vmax = &self.vmax_rows[start..end];
+            let (lo, hi) = (&self.lower_rows[start..end], &self.upper_rows[start..end]);
+            match (self.config.boundary, limited) {
+                (Boundary::Clamp, false) => {
+                    eq1::<false, true>(scaled, x, v, pb, gb, r1, r2, vmax, lo, hi);
                 }
-            }
-            Boundary::Resample => {
-                for (xj, (&lo, &hi)) in coords {
-                    if *xj < lo || *xj > hi {
-                        *xj = lo + (hi - lo) * rng.random::<f64>();
+                (Boundary::Clamp, true) => {
+                    eq1::<true, true>(scaled, x, v, pb, gb, r1, r2, vmax, lo, hi);
+                }
+                (Boundary::Resample, limited) => {
+                    let out = if limited {
+                        eq1::<true, false>(scaled, x, v, pb, gb, r1, r2, vmax, lo, hi)
+                    } else {
+                        eq1::<false, false>(scaled, x, v, pb, gb, r1, r2, vmax, lo, hi)
+                    };
+                    if out {
+                        // In coordinate order: the random stream is that of one loop.
+                        for ((xk, &l), &h) in x.iter_mut().zip(lo).zip(hi) {
+                            if *xk < l || *xk > h {
+                                *xk = l + (h - l) * rng.random::<f64>();
+                            }
+                        }
                     }
                 }
             }
+            start = end;
         }
     }
 }
 
+/// Coordinates moved together by [`ParticleSwarm`]'s Eq. 1 loop.
+const MOVE_BLOCK: usize = 32;
+
+/// Eq. 1 on a block of consecutive coordinates of the swarm (all slices the same
+/// length: positions, velocities, personal bests, global bests, r1, r2, velocity limits,
+/// lower and upper bounds) with `(ω, c1·2^-16, c2·2^-16)`, the velocity limited to
+/// `±vmax` if `LIMITED`, the position clamped to the bounds if `CLAMP`. Returns whether
+/// a position is out of bounds (always false if `CLAMP`).
+///
+/// Not inlined, and every slice its own argument: the compiler then knows that the
+/// mutable ones alias nothing and vectorizes without run-time overlap checks (which it
+/// otherwise failed, falling back to scalar code).
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+fn eq1<const LIMITED: bool, const CLAMP: bool>(
+    (w, c1, c2): (f64, f64, f64),
+    x: &mut [f64],
+    v: &mut [f64],
+    pb: &[f64],
+    gb: &[f64],
+    r1: &[u16],
+    r2: &[u16],
+    vmax: &[f64],
+    lo: &[f64],
+    hi: &[f64],
+) -> bool {
+    let m = x.len();
+    let (x, v) = (&mut x[..m], &mut v[..m]);
+    let (pb, gb, r1, r2) = (&pb[..m], &gb[..m], &r1[..m], &r2[..m]);
+    let (vmax, lo, hi) = (&vmax[..m], &lo[..m], &hi[..m]);
+    let mut out = false;
+    for k in 0..m {
+        let xk = x[k];
+        let mut vel =
+            w * v[k] + c1 * level(r1[k]) * (pb[k] - xk) + c2 * level(r2[k]) * (gb[k] - xk);
+        if LIMITED {
+            vel = clamp(vel, -vmax[k], vmax[k]);
+        }
+        v[k] = vel;
+        let moved = xk + vel;
+        if CLAMP {
+            x[k] = clamp(moved, lo[k], hi[k]);
+        } else {
+            x[k] = moved;
+            out |= (moved < lo[k]) | (moved > hi[k]);
+        }
+    }
+    out
+}
+
 /// `x` put into `[lo, hi]` (`lo <= hi`), by plain comparisons that compile to min/max.
-#[inline]
+#[inline(always)]
 fn clamp(x: f64, lo: f64, hi: f64) -> f64 {
     let y = if x < lo { lo } else { x };
     if y > hi { hi } else { y }
@@ -437,6 +559,7 @@ impl<P: Problem + ?Sized> Solver<P> for ParticleSwarm {
         self.gb.resize(d, 0.0);
         self.gb_rows.clear();
         self.gb_rows.resize(n * d, 0.0);
+        self.gb_rows_stale = true;
         for (rows, single) in [
             (&mut self.vmax_rows, &self.vmax),
             (&mut self.lower_rows, &self.lower),
