@@ -116,14 +116,38 @@ impl Running {
 }
 
 /// Mean and population standard deviation of `xs` (0, 0 for an empty slice).
+///
+/// Two passes (mean, then squared deviations), each summed in [`SUM_LANES`] interleaved
+/// partial sums: a single running sum is a chain of dependent additions, which made this
+/// 4–5% of a basic PSO run.
 pub(crate) fn mean_std(xs: &[f64]) -> (f64, f64) {
     if xs.is_empty() {
         return (0.0, 0.0);
     }
     let n = xs.len() as f64;
-    let mean = xs.iter().sum::<f64>() / n;
-    let var = xs.iter().map(|x| (x - mean) * (x - mean)).sum::<f64>() / n;
+    let mean = lane_sum(xs, |x| x) / n;
+    let var = lane_sum(xs, |x| (x - mean) * (x - mean)) / n;
     (mean, var.sqrt())
+}
+
+/// Partial sums kept by [`mean_std`].
+const SUM_LANES: usize = 4;
+
+/// `Σ f(x)`, element `i` added to partial sum `i mod SUM_LANES`, the partial sums then
+/// added in order.
+#[inline(always)]
+fn lane_sum(xs: &[f64], f: impl Fn(f64) -> f64) -> f64 {
+    let mut lanes = [0.0; SUM_LANES];
+    let mut chunks = xs.chunks_exact(SUM_LANES);
+    for chunk in &mut chunks {
+        for (lane, &x) in lanes.iter_mut().zip(chunk) {
+            *lane += f(x);
+        }
+    }
+    for (lane, &x) in lanes.iter_mut().zip(chunks.remainder()) {
+        *lane += f(x);
+    }
+    lanes.iter().sum()
 }
 
 #[cfg(test)]

@@ -284,13 +284,14 @@ impl ParticleSwarm {
 
     /// Sets the global best to the best personal best (ties: lowest index).
     fn refresh_global_best(&mut self) {
-        let mut best = 0;
-        for i in 1..self.n {
-            if better(self.pb_cost[i], self.pb_cost[best]) {
-                best = i;
-            }
+        // Selects rather than branches: which cost wins is unpredictable.
+        let (mut best, mut best_cost) = (0, self.pb_cost[0]);
+        for (i, &c) in self.pb_cost.iter().enumerate().skip(1) {
+            let wins = better(c, best_cost);
+            best = if wins { i } else { best };
+            best_cost = if wins { c } else { best_cost };
         }
-        self.gb_cost = self.pb_cost[best];
+        self.gb_cost = best_cost;
         self.gb
             .copy_from_slice(&self.pb[best * self.d..(best + 1) * self.d]);
         self.gb_rows_stale = true;
@@ -334,14 +335,14 @@ impl ParticleSwarm {
             self.cross_row_by_row(cx, rng);
         }
         problem.cost_batch(&self.child, &mut self.child_cost);
-        let mut improved = false;
-        for i in 0..n {
-            if better(self.child_cost[i], self.pb_cost[i]) {
-                self.pb_cost[i] = self.child_cost[i];
-                self.pb[i * d..(i + 1) * d].copy_from_slice(&self.child[i * d..(i + 1) * d]);
-                improved |= better(self.child_cost[i], self.gb_cost);
-            }
-        }
+        let improved = keep_better(
+            d,
+            &self.child,
+            &self.child_cost,
+            &mut self.pb,
+            &mut self.pb_cost,
+            self.gb_cost,
+        );
         if improved {
             self.refresh_global_best();
         }
@@ -434,8 +435,13 @@ impl ParticleSwarm {
         let (r1, r2) = self.r.split_at(m);
         let limited = self.config.velocity_limit.is_some();
         let mut start = 0;
+        // Clamping needs no second look: one block.
+        let block = match self.config.boundary {
+            Boundary::Clamp => m,
+            Boundary::Resample => MOVE_BLOCK,
+        };
         while start < m {
-            let end = (start + MOVE_BLOCK).min(m);
+            let end = (start + block).min(m);
             let x = &mut self.x[start..end];
             let v = &mut self.v[start..end];
             let (pb, gb) = (&self.pb[start..end], &self.gb_rows[start..end]);
@@ -468,6 +474,37 @@ impl ParticleSwarm {
             start = end;
         }
     }
+}
+
+/// Rows of `xs` (`d` coordinates each) that cost less than their personal best replace
+/// it. Returns whether one of them is also better than `gb_cost`.
+///
+/// Most rows improve in most iterations (the swarm creeps downhill), so consecutive
+/// improving rows are copied together: a few large copies instead of one per row.
+fn keep_better(
+    d: usize,
+    xs: &[f64],
+    costs: &[f64],
+    pb: &mut [f64],
+    pb_cost: &mut [f64],
+    gb_cost: f64,
+) -> bool {
+    let mut improved = false;
+    let mut run_start = None;
+    for (i, (&c, pc)) in costs.iter().zip(pb_cost.iter_mut()).enumerate() {
+        if better(c, *pc) {
+            *pc = c;
+            improved |= better(c, gb_cost);
+            run_start.get_or_insert(i);
+        } else if let Some(first) = run_start.take() {
+            pb[first * d..i * d].copy_from_slice(&xs[first * d..i * d]);
+        }
+    }
+    if let Some(first) = run_start {
+        let end = costs.len() * d;
+        pb[first * d..end].copy_from_slice(&xs[first * d..end]);
+    }
+    improved
 }
 
 /// Coordinates moved together by [`ParticleSwarm`]'s Eq. 1 loop.
@@ -602,15 +639,14 @@ impl<P: Problem + ?Sized> Solver<P> for ParticleSwarm {
         self.move_particles(t, rng);
         problem.cost_batch(&self.x, &mut self.cost);
         evaluations += self.n as u64;
-        let d = self.d;
-        let mut improved = false;
-        for i in 0..self.n {
-            if better(self.cost[i], self.pb_cost[i]) {
-                self.pb_cost[i] = self.cost[i];
-                self.pb[i * d..(i + 1) * d].copy_from_slice(&self.x[i * d..(i + 1) * d]);
-                improved |= better(self.cost[i], self.gb_cost);
-            }
-        }
+        let improved = keep_better(
+            self.d,
+            &self.x,
+            &self.cost,
+            &mut self.pb,
+            &mut self.pb_cost,
+            self.gb_cost,
+        );
         if improved {
             self.refresh_global_best();
         }
