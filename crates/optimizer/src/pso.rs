@@ -361,8 +361,10 @@ impl ParticleSwarm {
         let (lo, hi) = (&self.lower_rows[..m], &self.upper_rows[..m]);
         for k in 0..m {
             let (a, b) = (pb[k], gb[k]);
+            // For non-NaN a, b (positions always are) the same bits as `if a <= b { a }
+            // else { b }`, signed zeros included, in the operand order of one SSE2 `minpd`.
+            let min = if b < a { b } else { a };
             // `b − a` when `a ≤ b`, else `a − b`: the same bits as |a − b|.
-            let min = if a <= b { a } else { b };
             let spread = (a - b).abs();
             let y = min - alpha * spread + width * spread * level(us[k]);
             child[k] = clamp(y, lo[k], hi[k]);
@@ -479,8 +481,11 @@ impl ParticleSwarm {
 /// Rows of `xs` (`d` coordinates each) that cost less than their personal best replace
 /// it. Returns whether one of them is also better than `gb_cost`.
 ///
-/// Most rows improve in most iterations (the swarm creeps downhill), so consecutive
-/// improving rows are copied together: a few large copies instead of one per row.
+/// In groups of 64 rows: the comparisons first, without branches, into a bit mask (which
+/// rows improve is unpredictable, about half of RCPSO's crossover children, and
+/// mispredicted branches made a row-by-row loop 12% of an RCPSO run); then each run of
+/// consecutive improving rows is copied at once (in basic PSO most rows improve in most
+/// iterations: a few large copies instead of one per row).
 fn keep_better(
     d: usize,
     xs: &[f64],
@@ -490,19 +495,26 @@ fn keep_better(
     gb_cost: f64,
 ) -> bool {
     let mut improved = false;
-    let mut run_start = None;
-    for (i, (&c, pc)) in costs.iter().zip(pb_cost.iter_mut()).enumerate() {
-        if better(c, *pc) {
-            *pc = c;
-            improved |= better(c, gb_cost);
-            run_start.get_or_insert(i);
-        } else if let Some(first) = run_start.take() {
-            pb[first * d..i * d].copy_from_slice(&xs[first * d..i * d]);
+    let groups = costs.chunks(64).zip(pb_cost.chunks_mut(64));
+    for (group, (cs, pcs)) in groups.enumerate() {
+        let mut mask = 0u64;
+        for (i, (&c, pc)) in cs.iter().zip(pcs.iter_mut()).enumerate() {
+            // `better` with non-short-circuit operators.
+            let wins = (c < *pc) | (pc.is_nan() & !c.is_nan());
+            let beats_global = (c < gb_cost) | (gb_cost.is_nan() & !c.is_nan());
+            *pc = if wins { c } else { *pc };
+            improved |= wins & beats_global;
+            mask |= u64::from(wins) << i;
         }
-    }
-    if let Some(first) = run_start {
-        let end = costs.len() * d;
-        pb[first * d..end].copy_from_slice(&xs[first * d..end]);
+        let base = group * 64;
+        while mask != 0 {
+            let start = mask.trailing_zeros() as usize;
+            let len = (!(mask >> start)).trailing_zeros() as usize;
+            let (a, b) = ((base + start) * d, (base + start + len) * d);
+            pb[a..b].copy_from_slice(&xs[a..b]);
+            // Adding the lowest set bit carries through (and so clears) the lowest run.
+            mask &= mask.wrapping_add(mask & mask.wrapping_neg());
+        }
     }
     improved
 }
