@@ -57,7 +57,9 @@ fn bench_maklink(c: &mut Criterion) {
             BenchmarkId::new("star-20000", spread),
             &obstacle,
             |b, obstacle| {
-                b.iter(|| maklink::decompose(&bounds, black_box(obstacle), &[]).expect("decomposes"))
+                b.iter(|| {
+                    maklink::decompose(&bounds, black_box(obstacle), &[]).expect("decomposes")
+                })
             },
         );
     }
