@@ -118,6 +118,53 @@
 //! in parallel (for example with rayon's `into_par_iter`), each exactly as it would
 //! sequentially. Nothing allocates inside the iteration loop: solvers size their buffers
 //! in [`Solver::init`] and reuse them across runs.
+//!
+//! # Speed
+//! The target (issue 4): one basic PSO and one RCPSO run with the paper's settings on the
+//! nine-link corridor at least 100× faster than a widely used Python PSO library's 22 ms,
+//! i.e. under 220 µs. Measured on the real problem (`rcpso_graph::Corridor` through
+//! `rcpso_experiments::problem::CorridorProblem`) with the `optimizer` criterion bench
+//! (`cargo bench -p rcpso-benches --bench optimizer`, shared 2-core machine, quiet
+//! spell, before and after run alternately) and instruction counts from callgrind:
+//!
+//! | | basic PSO | RCPSO |
+//! |---|---|---|
+//! | before (no batch cost, zipped-iterator loops) | 572–606 µs, 7.42 M instr. | 1.17–1.21 ms, 14.8 M instr. |
+//! | now | 403–414 µs, 5.20 M instr. | 712–718 µs, 9.68 M instr. |
+//! | the run's evaluations alone (12,060 / 24,060), before → now | 204 → 104 µs | 408 → 210 µs |
+//! | the run's ChaCha8 bytes alone (432 KB / 648 KB) | 100–110 µs | ≈ 165 µs |
+//!
+//! 220 µs is out of reach under this crate's constraints (baseline x86-64 = SSE2, no
+//! `unsafe`, ChaCha8, r1 and r2 per particle and coordinate from 16 bits each, costs
+//! exact to the bit). The evaluations run at the throughput of packed SSE2 square roots
+//! (120,600 independent roots, what a basic PSO run needs, take 101 µs alone; RCPSO needs
+//! twice as many), the random bytes at ChaCha8's throughput, and Eq. 1 (108,000
+//! coordinate updates per run, about 110 µs, 30% of a basic run in `perf`) at the
+//! throughput of the three vector ports (about 20 vector µops per pair of coordinates
+//! in SSE2). Roots and random bytes alone are about 210 µs for basic PSO and 375 µs
+//! for RCPSO; with Eq. 1 (and RCPSO's BLX-α, about 70 µs) about 320 µs and 555 µs. The
+//! rest (about 90 µs and 160 µs) is tiling the global best, personal-best copies, the
+//! best-of-swarm scan and the mean and deviation of each iteration.
+//!
+//! What got there, each measured (the commit messages have the numbers):
+//! - corridors are evaluated a swarm at a time, 4 rows per SSE2 lane group, bit for bit
+//!   what the single-point cost gives (`Corridor::lengths_at`);
+//! - Eq. 1 and BLX-α are flat loops over all coordinates of the swarm, against the global
+//!   best and bounds repeated once per particle (`gb_rows` re-tiled lazily by doubling),
+//!   Eq. 1 in a non-inlined function whose slices are its own arguments (the compiler
+//!   otherwise vectorized behind run-time overlap checks and ran the scalar fallback);
+//!   the velocity limit and the clamp are compile-time variants, and the coefficients
+//!   are pre-scaled by 2^-16 (exact) to save a multiplication per random factor;
+//! - re-sampling revisits only the 32-coordinate blocks where something left its bounds;
+//! - personal bests: branch-free comparisons into a bit mask, then one copy per run of
+//!   improving rows (branches on the comparisons mispredicted; per-row copies were
+//!   memcpy calls); the global best is a branch-free scan;
+//! - the population mean and standard deviation sum in 4 interleaved partial sums;
+//! - tried and dropped: drawing the next phase's random bytes in pieces between
+//!   evaluation calls, and fusing Eq. 1 with the evaluation, hoping to overlap the ALU
+//!   work with the square roots (same bits, but no faster, probably because the
+//!   evaluation's own arithmetic keeps the vector ports busy between roots); branch-free bitwise selects of whole personal-best rows
+//!   (slower than copying runs).
 #![cfg_attr(
     not(test),
     warn(clippy::unwrap_used, clippy::expect_used, clippy::panic)
