@@ -6,43 +6,9 @@
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
-use rcpso_geometry::generate::{GenerateOptions, generate};
-use rcpso_geometry::map::MapOptions;
-use rcpso_geometry::{Bounds, Map, Point, Polygon, maklink};
+use rcpso_benches::{paper_map, random_map, star};
+use rcpso_geometry::{Bounds, Point, maklink};
 use rcpso_graph::{dijkstra_path, exact_corridor, global_shortest_path};
-
-fn paper_map() -> Map {
-    let text = include_str!("../../maps/paper.toml");
-    Map::from_toml_str(text, "maps/paper.toml", &MapOptions::default())
-        .expect("maps/paper.toml loads")
-        .map
-}
-
-fn random_map(obstacles: usize) -> Map {
-    let options = GenerateOptions {
-        obstacles,
-        seed: 7,
-        size: 36.0 * (obstacles as f64).sqrt().max(10.0),
-        concave_share: 0.25,
-    };
-    let spec = generate(&options).expect("valid generator options");
-    Map::from_spec(&spec, "bench", &MapOptions::default())
-        .expect("generated maps are valid")
-        .map
-}
-
-/// A star-shaped obstacle with `n` vertices whose radius wobbles by `spread` (the same
-/// shape as the maklink bench).
-fn star(n: usize, spread: f64) -> Polygon {
-    let ring = (0..n)
-        .map(|i| {
-            let t = i as f64 / n as f64 * std::f64::consts::TAU;
-            let r = 400.0 + spread * ((i * 7919 % 1000) as f64 / 1000.0);
-            Point::new(500.0 + r * t.cos(), 500.0 + r * t.sin())
-        })
-        .collect();
-    Polygon::new(ring)
-}
 
 fn bench_paper(c: &mut Criterion) {
     let map = paper_map();

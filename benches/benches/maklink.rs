@@ -5,35 +5,8 @@
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
-use rcpso_geometry::generate::{GenerateOptions, generate};
-use rcpso_geometry::map::MapOptions;
-use rcpso_geometry::{Bounds, Map, Point, Polygon, maklink};
-
-fn random_map(obstacles: usize) -> Map {
-    let options = GenerateOptions {
-        obstacles,
-        seed: 7,
-        size: 36.0 * (obstacles as f64).sqrt().max(10.0),
-        concave_share: 0.25,
-    };
-    let spec = generate(&options).expect("valid generator options");
-    Map::from_spec(&spec, "bench", &MapOptions::default())
-        .expect("generated maps are valid")
-        .map
-}
-
-/// A star-shaped obstacle with `n` vertices whose radius wobbles by `spread`.
-fn star(n: usize, spread: f64) -> Polygon {
-    let ring = (0..n)
-        .map(|i| {
-            let t = i as f64 / n as f64 * std::f64::consts::TAU;
-            // A deterministic wobble: many concave pockets, no randomness needed.
-            let r = 400.0 + spread * ((i * 7919 % 1000) as f64 / 1000.0);
-            Point::new(500.0 + r * t.cos(), 500.0 + r * t.sin())
-        })
-        .collect();
-    Polygon::new(ring)
-}
+use rcpso_benches::{random_map, star};
+use rcpso_geometry::{Bounds, Point, maklink};
 
 fn bench_maklink(c: &mut Criterion) {
     let mut group = c.benchmark_group("maklink");

@@ -1,1 +1,45 @@
-//! Criterion benchmarks for rcpso live in `benches/`; this library is empty.
+//! Fixtures shared by the criterion benchmarks in `benches/`: the paper's map, random
+//! maps from the generator, and a large star-shaped obstacle.
+//!
+//! Panics on failure: these are benchmark fixtures, built from inputs known to be valid.
+#![allow(clippy::expect_used)]
+
+use rcpso_geometry::generate::{GenerateOptions, generate};
+use rcpso_geometry::map::MapOptions;
+use rcpso_geometry::{Map, Point, Polygon};
+
+/// `maps/paper.toml`, loaded.
+pub fn paper_map() -> Map {
+    let text = include_str!("../../maps/paper.toml");
+    Map::from_toml_str(text, "maps/paper.toml", &MapOptions::default())
+        .expect("maps/paper.toml loads")
+        .map
+}
+
+/// A generated map with `obstacles` obstacles (seed 7, a quarter concave) on a square of
+/// side `36·√obstacles` (at least 360), so that density stays the same as it grows.
+pub fn random_map(obstacles: usize) -> Map {
+    let options = GenerateOptions {
+        obstacles,
+        seed: 7,
+        size: 36.0 * (obstacles as f64).sqrt().max(10.0),
+        concave_share: 0.25,
+    };
+    let spec = generate(&options).expect("valid generator options");
+    Map::from_spec(&spec, "bench", &MapOptions::default())
+        .expect("generated maps are valid")
+        .map
+}
+
+/// A star-shaped obstacle with `n` vertices around (500, 500) whose radius wobbles
+/// between 400 and `400 + spread`: a deterministic wobble with many concave pockets.
+pub fn star(n: usize, spread: f64) -> Polygon {
+    let ring = (0..n)
+        .map(|i| {
+            let t = i as f64 / n as f64 * std::f64::consts::TAU;
+            let r = 400.0 + spread * ((i * 7919 % 1000) as f64 / 1000.0);
+            Point::new(500.0 + r * t.cos(), 500.0 + r * t.sin())
+        })
+        .collect();
+    Polygon::new(ring)
+}
