@@ -97,6 +97,31 @@ impl<'a> MapFigure<'a> {
         self
     }
 
+    /// The Dijkstra path through link midpoints, dashed blue (the paper's Fig. 4).
+    pub fn dijkstra_path(self, points: Vec<Point>, length: f64) -> Self {
+        self.path(
+            points,
+            "#1d4ed8",
+            Stroke::Dashed,
+            format!("Dijkstra through midpoints: {length:.4}"),
+        )
+    }
+
+    /// An optimizer's path, solid red, with its legend label.
+    pub fn optimized_path(self, points: Vec<Point>, label: impl Into<String>) -> Self {
+        self.path(points, "#d62828", Stroke::Solid, label)
+    }
+
+    /// The global optimum, solid green.
+    pub fn global_path(self, points: Vec<Point>, length: f64) -> Self {
+        self.path(
+            points,
+            "#2a9d8f",
+            Stroke::Solid,
+            format!("global optimum: {length:.4}"),
+        )
+    }
+
     /// The figure as an SVG document.
     pub fn to_svg(&self) -> String {
         let b = self.decomposition.bounds;

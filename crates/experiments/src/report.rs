@@ -9,7 +9,7 @@ use rcpso_optimizer::{AcsConfig, Boundary, CrossoverOperator, CrossoverPartner, 
 use serde::Serialize;
 
 use crate::chart::{Band, Dots, LegendAt, Line, Panel, Rgb, chart_svg};
-use crate::figure::{MapFigure, Stroke};
+use crate::figure::MapFigure;
 use crate::record::{Curves, OPTIMUM_TOLERANCE, ScenarioRecord};
 use crate::reproduce::{
     GridOptimum, PublishedRow, ReproduceConfig, ReproduceError, Reproduction, ScenarioResult,
@@ -330,27 +330,15 @@ impl Reproduction {
         Ok(MapFigure::new(&s.decomposition, s.map.start, s.map.goal)
             .title("Fig. 4: Dijkstra path, RCPSO path and the global optimum")
             .midpoints(false)
-            .path(
-                s.dijkstra.points.clone(),
-                "#1d4ed8",
-                Stroke::Dashed,
-                format!("Dijkstra through midpoints: {:.4}", s.dijkstra.length),
-            )
-            .path(
+            .dijkstra_path(s.dijkstra.points.clone(), s.dijkstra.length)
+            .optimized_path(
                 points,
-                "#d62828",
-                Stroke::Solid,
                 format!(
                     "RCPSO ω1, best of {} seeds (seed {}): {:.4}",
                     self.config.runs, best.seed, best.length
                 ),
             )
-            .path(
-                s.global.points.clone(),
-                "#2a9d8f",
-                Stroke::Solid,
-                format!("global optimum (another corridor): {:.4}", s.global.length),
-            )
+            .global_path(s.global.points.clone(), s.global.length)
             .to_svg())
     }
 

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use clap::ValueEnum;
 use rcpso_experiments::ExperimentError;
-use rcpso_experiments::figure::{MapFigure, Stroke};
+use rcpso_experiments::figure::MapFigure;
 use rcpso_experiments::plan::{Algorithm, CorridorChoice, PlanRecord, PlanSettings, plan};
 use rcpso_optimizer::Inertia;
 use rcpso_optimizer::inertia::{DEFAULT_W_MAX, DEFAULT_W_MIN, PAPER_W};
@@ -162,25 +162,13 @@ fn figure(map: &rcpso_geometry::Map, d: &rcpso_geometry::Decomposition, r: &Plan
             r.corridor.label()
         ))
         .midpoints(false)
-        .path(
-            r.dijkstra.points.clone(),
-            "#1d4ed8",
-            Stroke::Dashed,
-            format!("Dijkstra through midpoints: {:.4}", r.dijkstra.length),
-        )
-        .path(
+        .dijkstra_path(r.dijkstra.points.clone(), r.dijkstra.length)
+        .optimized_path(
             r.result.points.clone(),
-            "#d62828",
-            Stroke::Solid,
             format!("{}: {:.4}", r.optimizer.label(), r.result.length),
         );
     if let Some(g) = &r.global {
-        f = f.path(
-            g.points.clone(),
-            "#2a9d8f",
-            Stroke::Solid,
-            format!("global optimum: {:.4}", g.length),
-        );
+        f = f.global_path(g.points.clone(), g.length);
     }
     f.to_svg()
 }
