@@ -192,12 +192,18 @@ pub fn winding(ring: &[Point]) -> Orientation {
 }
 
 /// Signed area of a ring (positive when counter-clockwise).
+///
+/// Computed relative to the first vertex, so that rings far from the origin keep their
+/// precision.
 pub fn signed_area(ring: &[Point]) -> f64 {
+    let Some(&o) = ring.first() else {
+        return 0.0;
+    };
     let n = ring.len();
     let mut twice = 0.0;
-    for i in 0..n {
-        let a = ring[i];
-        let b = ring[(i + 1) % n];
+    for i in 1..n.saturating_sub(1) {
+        let a = ring[i] - o;
+        let b = ring[i + 1] - o;
         twice += a.x * b.y - b.x * a.y;
     }
     twice / 2.0

@@ -63,7 +63,17 @@ fn key(p: Point) -> (u64, u64) {
 impl<'a> FreeSpace<'a> {
     pub(crate) fn new(bounds: Bounds, obstacles: &'a [Polygon]) -> Self {
         let (w, h) = bounds.size();
-        let scale = w.abs().max(h.abs()).max(bounds.min.coords.abs().max());
+        // The map's size, for tolerances that are fractions of it; and the magnitude of
+        // its coordinates, for the rounding of bounding boxes (far from the origin, one
+        // unit in the last place is large).
+        let size = w.abs().max(h.abs());
+        let magnitude = bounds
+            .min
+            .coords
+            .abs()
+            .max()
+            .max(bounds.max.coords.abs().max());
+        let margin = 1e-9 * size + 1e-13 * magnitude;
         let mut offsets = Vec::with_capacity(obstacles.len());
         let mut owner = Vec::new();
         let mut positions = Vec::new();
@@ -93,10 +103,10 @@ impl<'a> FreeSpace<'a> {
             positions,
             fans,
             by_position,
-            edges: SegmentIndex::new(segments, scale),
-            accepted: SegmentIndex::new(Vec::new(), scale),
+            edges: SegmentIndex::new(segments, margin),
+            accepted: SegmentIndex::new(Vec::new(), margin),
             links: Vec::new(),
-            clearance: scale.max(1.0) * 1e-10,
+            clearance: 1e-10 * size,
         }
     }
 
@@ -160,6 +170,18 @@ impl<'a> FreeSpace<'a> {
             Wall::Top
         };
         Some(End::Wall(wall, p))
+    }
+
+    /// Whether `p` and `q` both lie on one wall (a segment between them runs along it).
+    /// Corners lie on two walls, so this looks at the wall lines, not at the wall a
+    /// point was filed under.
+    fn along_one_wall(&self, p: Point, q: Point) -> bool {
+        let b = &self.bounds;
+        let on_vertical = |x: f64| x == b.min.x || x == b.max.x;
+        let on_horizontal = |y: f64| y == b.min.y || y == b.max.y;
+        b.on_wall(p)
+            && b.on_wall(q)
+            && ((p.x == q.x && on_vertical(p.x)) || (p.y == q.y && on_horizontal(p.y)))
     }
 
     /// Whether vertex `g` still has a free sector larger than 180°.
@@ -291,10 +313,14 @@ impl<'a> FreeSpace<'a> {
             let to = self
                 .resolve(link.to)
                 .ok_or(fail(PinnedLinkProblem::LooseEnd { end: 1 }))?;
-            let along_one_wall =
-                matches!((from, to), (End::Wall(w1, _), End::Wall(w2, _)) if w1 == w2);
+            let along_one_wall = self.along_one_wall(link.from, link.to);
             if link.from == link.to || along_one_wall {
                 return Err(fail(PinnedLinkProblem::Degenerate));
+            }
+            // An overlap with an earlier pinned link is named as such (the sector test
+            // below would see it as leaving the free space).
+            if let Some(other) = self.first_link_hit(link.from, link.to) {
+                return Err(fail(PinnedLinkProblem::Crosses { other }));
             }
             let sectors = self.check(from, to, 0.0).map_err(|blocked| match blocked {
                 Blocked::Obstacle(obstacle) => fail(PinnedLinkProblem::CutsObstacle { obstacle }),
@@ -308,9 +334,25 @@ impl<'a> FreeSpace<'a> {
     /// Completes the decomposition: candidates shortest first, each accepted if it is free,
     /// crosses no accepted link and splits a sector larger than 180° at a vertex end.
     ///
+    /// The first pass skips slivers ([`FreeSpace::is_sliver`] and the clearance test);
+    /// if that leaves a vertex without a link (obstacles closer than about 10⁻⁸ of the
+    /// map's size, or arcs of a tiny robot radius), a second pass finishes with the exact
+    /// tests alone, so the skipping never makes a map undecomposable.
+    ///
     /// Returns the vertices still needing a link if candidates run out (none on any map
     /// we know of; the caller reports it).
     pub(crate) fn complete(&mut self) -> Vec<usize> {
+        let unresolved = self.greedy(true);
+        if unresolved.is_empty() {
+            unresolved
+        } else {
+            self.greedy(false)
+        }
+    }
+
+    /// One shortest-first pass over the candidates of the vertices that still need a
+    /// link; `skip_slivers` as in [`FreeSpace::complete`].
+    fn greedy(&mut self, skip_slivers: bool) -> Vec<usize> {
         let n = self.vertex_count();
         let tree = RTree::bulk_load(
             self.positions
@@ -346,7 +388,7 @@ impl<'a> FreeSpace<'a> {
                 Kind::Wall(g, wall, foot) => (End::Vertex(g), End::Wall(wall, foot), None),
                 Kind::Pair(g, h) => (End::Vertex(g), End::Vertex(h), Some(g)),
             };
-            needy -= self.try_accept(a, b);
+            needy -= self.try_accept(a, b, skip_slivers);
             if let Some(g) = source {
                 if !self.needs_link(g) {
                     streams[g] = None;
@@ -361,13 +403,14 @@ impl<'a> FreeSpace<'a> {
     /// Accepts the generated candidate `a - b` if it is free, crosses no accepted link,
     /// makes no sliver and splits a free sector larger than 180° at a vertex end.
     /// Returns how many vertices no longer need a link thanks to it.
-    fn try_accept(&mut self, a: End, b: End) -> usize {
+    fn try_accept(&mut self, a: End, b: End, skip_slivers: bool) -> usize {
         let ends = [a, b];
         let was_needy = ends.map(|e| matches!(e, End::Vertex(g) if self.needs_link(g)));
-        if !was_needy.contains(&true) || self.is_sliver(a, b) {
+        if !was_needy.contains(&true) || (skip_slivers && self.is_sliver(a, b)) {
             return 0;
         }
-        let Ok(sectors) = self.check(a, b, self.clearance) else {
+        let clearance = if skip_slivers { self.clearance } else { 0.0 };
+        let Ok(sectors) = self.check(a, b, clearance) else {
             return 0;
         };
         let splits_reflex = sectors

@@ -16,9 +16,8 @@ pub(crate) struct SegmentIndex {
 }
 
 impl SegmentIndex {
-    /// An index of `segments`; `scale` is the size of the world (for the margin).
-    pub(crate) fn new(segments: Vec<(Point, Point)>, scale: f64) -> Self {
-        let margin = scale.abs().max(1.0) * 1e-9;
+    /// An index of `segments`, whose boxes are loosened by `margin` (map units).
+    pub(crate) fn new(segments: Vec<(Point, Point)>, margin: f64) -> Self {
         let boxes: Vec<Aabb> = segments
             .iter()
             .map(|&(a, b)| segment_box(a, b, margin))
@@ -84,7 +83,7 @@ mod tests {
                 (Point::new(0.0, 0.0), Point::new(10.0, 10.0)),
                 (Point::new(100.0, 0.0), Point::new(110.0, 0.0)),
             ],
-            110.0,
+            1e-7,
         );
         let pushed = index.push(Point::new(5.0, 0.0), Point::new(5.0, 1.0));
         assert_eq!(pushed, 2);

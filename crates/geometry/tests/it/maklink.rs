@@ -376,6 +376,32 @@ mod properties {
             assert_no_reflex_free_angle(&d);
         }
 
+        /// Links of an unpinned decomposition are valid free links, so pinning any of them
+        /// (in any order, either orientation) must work and keep every invariant.
+        #[test]
+        fn decomposition_invariants_with_pinned_links(
+            (bounds, obstacles) in random_map(),
+            picks in proptest::collection::vec((any::<prop::sample::Index>(), any::<bool>()), 0..6),
+        ) {
+            let free = decompose(&bounds, &obstacles, &[]).unwrap();
+            prop_assume!(!free.links.is_empty());
+            let mut pinned: Vec<PinnedLink> = Vec::new();
+            for (pick, flip) in picks {
+                let l = free.links[pick.index(free.links.len())];
+                let (from, to) = if flip { (l.to, l.from) } else { (l.from, l.to) };
+                if !pinned.iter().any(|p| (p.from, p.to) == (from, to) || (p.from, p.to) == (to, from)) {
+                    pinned.push(PinnedLink { from, to });
+                }
+            }
+            let d = decompose(&bounds, &obstacles, &pinned).unwrap();
+            for (link, pin) in d.links.iter().zip(&pinned) {
+                prop_assert_eq!((link.from, link.to, link.kind), (pin.from, pin.to, LinkKind::Pinned));
+            }
+            check_invariants(&d);
+            assert_links_free_and_disjoint(&d);
+            assert_no_reflex_free_angle(&d);
+        }
+
         #[test]
         fn decomposition_invariants_on_random_maps((bounds, obstacles) in random_map()) {
             let d = decompose(&bounds, &obstacles, &[]).unwrap();
@@ -397,4 +423,75 @@ fn maps_paper_toml_gives_the_same_25_links() {
     let by_hand = decompose(&paper_bounds(), &paper_obstacles(), &paper_pinned()).unwrap();
     assert_eq!(from_file.links, by_hand.links);
     assert_eq!(from_file.cells, by_hand.cells);
+}
+
+#[test]
+fn a_pinned_link_along_a_wall_is_refused() {
+    use rcpso_geometry::maklink::{MaklinkError, PinnedLinkProblem};
+    for (from, to) in [
+        ((0., 0.), (360., 0.)),
+        ((0., 0.), (100., 0.)),
+        ((360., 10.), (360., 300.)),
+    ] {
+        let pinned = [PinnedLink {
+            from: pt(from.0, from.1),
+            to: pt(to.0, to.1),
+        }];
+        let err = decompose(&paper_bounds(), &paper_obstacles(), &pinned).unwrap_err();
+        assert!(
+            matches!(err, MaklinkError::Pinned(e) if e.problem == PinnedLinkProblem::Degenerate),
+            "{from:?} -> {to:?}: {err:?}"
+        );
+    }
+}
+
+#[test]
+fn a_pinned_link_given_twice_crosses_the_first() {
+    use rcpso_geometry::maklink::{MaklinkError, PinnedLinkProblem};
+    let pin = PinnedLink {
+        from: pt(40., 288.),
+        to: pt(238., 311.),
+    };
+    let err = decompose(&paper_bounds(), &paper_obstacles(), &[pin, pin]).unwrap_err();
+    assert!(
+        matches!(err, MaklinkError::Pinned(e) if e.index == 1 && e.problem == PinnedLinkProblem::Crosses { other: 0 }),
+        "{err:?}"
+    );
+}
+
+#[test]
+fn far_from_the_origin_the_paper_map_still_gives_23_links() {
+    let shift = |p: &Polygon| {
+        Polygon::new(
+            p.vertices()
+                .iter()
+                .map(|v| pt(v.x + 5e11, v.y + 5e11))
+                .collect(),
+        )
+    };
+    let obstacles: Vec<Polygon> = paper_obstacles().iter().map(shift).collect();
+    let bounds = Bounds {
+        min: pt(5e11, 5e11),
+        max: pt(5e11 + 360., 5e11 + 360.),
+    };
+    let d = decompose(&bounds, &obstacles, &[]).unwrap();
+    assert_eq!(d.links.len(), 23);
+    check_invariants(&d);
+}
+
+#[test]
+fn obstacles_a_hair_apart_still_decompose() {
+    // Gaps far below the sliver tolerances: the exact second pass must finish the job.
+    for gap in [1e-6, 1e-9, 1e-13] {
+        let obstacles = vec![
+            poly(&[(20., 20.), (50., 20.), (50., 60.), (20., 60.)]),
+            poly(&[(50. + gap, 30.), (80., 30.), (80., 70.), (50. + gap, 70.)]),
+        ];
+        let bounds = Bounds {
+            min: pt(0., 0.),
+            max: pt(100., 100.),
+        };
+        let d = decompose(&bounds, &obstacles, &[]).unwrap();
+        check_invariants(&d);
+    }
 }
