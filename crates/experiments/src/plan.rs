@@ -244,6 +244,13 @@ pub fn optimize(
     corridor: &Corridor,
     settings: &PlanSettings,
 ) -> Result<(ResultRecord, Vec<f64>, Statistics), ExperimentError> {
+    // Settings are checked first, also when there is nothing to optimize, and before
+    // anything is sized by them.
+    match settings.algorithm {
+        Algorithm::Exact => {}
+        Algorithm::Rcpso | Algorithm::Pso => settings.swarm().validate()?,
+        Algorithm::Acs => settings.acs.validate()?,
+    }
     let problem = CorridorProblem::new(corridor);
     let started = Instant::now();
     let (p, evaluations, trace) = match settings.algorithm {

@@ -7,7 +7,10 @@ use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
-use crate::error::{OptimizerError, check_count, check_range};
+use crate::error::{
+    MAX_COUNT, MAX_ITERATIONS, OptimizerError, check_count, check_count_in, check_elements,
+    check_range,
+};
 use crate::executor::{Outcome, Solver, Step, run};
 use crate::observer::{Observer, mean_std};
 use crate::problem::{LegProblem, bounds_of};
@@ -98,7 +101,8 @@ impl AcsConfig {
     /// `[0, 100]`, or τ0 not finite and positive.
     pub fn validate(&self) -> Result<(), OptimizerError> {
         check_count("ants", self.ants)?;
-        check_count("iterations", self.iterations)?;
+        check_count_in("iterations", self.iterations, MAX_ITERATIONS)?;
+        check_count_in("points", self.points, MAX_COUNT)?;
         if self.points < 2 {
             return Err(OptimizerError::TooFewPoints {
                 points: self.points,
@@ -311,9 +315,11 @@ impl<P: LegProblem + ?Sized> Solver<P> for Acs {
 
     fn init(&mut self, problem: &P, rng: &mut ChaCha8Rng) -> Result<Step, OptimizerError> {
         let _ = rng; // initialization is deterministic
+        let (d, k) = (problem.dimension(), self.config.points);
+        check_elements("points × dimension", k, d)?;
+        check_elements("ants × dimension", self.config.ants, d)?;
         let (mut lower, mut upper) = (Vec::new(), Vec::new());
         bounds_of(problem, &mut lower, &mut upper)?;
-        let (d, k) = (problem.dimension(), self.config.points);
         self.d = d;
         self.k = k;
         self.values.clear();

@@ -35,6 +35,17 @@ pub enum OptimizerError {
         /// The allowed range, in words.
         expected: &'static str,
     },
+    /// A count is above what a run can hold in memory (see [`MAX_COUNT`],
+    /// [`MAX_ITERATIONS`] and [`MAX_ELEMENTS`]).
+    #[error("{name} = {value} is too large: at most {max}")]
+    TooLarge {
+        /// Which setting (or product of settings).
+        name: &'static str,
+        /// The value given.
+        value: usize,
+        /// The largest value allowed.
+        max: usize,
+    },
     /// ACS needs at least two points per coordinate.
     #[error("ACS needs at least 2 points per coordinate, got {points}")]
     TooFewPoints {
@@ -62,10 +73,47 @@ pub(crate) fn check_range(
     }
 }
 
-/// Checks that a count is at least one.
-pub(crate) fn check_count(name: &'static str, value: usize) -> Result<(), OptimizerError> {
+/// The most particles, ants or grid points per coordinate a run takes.
+pub const MAX_COUNT: usize = 1 << 20;
+/// The most iterations a run takes (observers such as `Trace` keep one entry each).
+pub const MAX_ITERATIONS: usize = 1 << 20;
+/// The most coordinates a swarm (particles × dimension) or an ACS grid (points ×
+/// dimension) may hold: each buffer of that many `f64` is 128 MiB.
+pub const MAX_ELEMENTS: usize = 1 << 24;
+
+/// Checks that a count is at least one and at most `max`.
+pub(crate) fn check_count_in(
+    name: &'static str,
+    value: usize,
+    max: usize,
+) -> Result<(), OptimizerError> {
     if value == 0 {
         Err(OptimizerError::ZeroCount { name })
+    } else if value > max {
+        Err(OptimizerError::TooLarge { name, value, max })
+    } else {
+        Ok(())
+    }
+}
+
+/// Checks that a count is at least one and at most [`MAX_COUNT`].
+pub(crate) fn check_count(name: &'static str, value: usize) -> Result<(), OptimizerError> {
+    check_count_in(name, value, MAX_COUNT)
+}
+
+/// Checks that `count × dimension` coordinates fit in [`MAX_ELEMENTS`].
+pub(crate) fn check_elements(
+    name: &'static str,
+    count: usize,
+    dimension: usize,
+) -> Result<(), OptimizerError> {
+    let value = count.saturating_mul(dimension);
+    if value > MAX_ELEMENTS {
+        Err(OptimizerError::TooLarge {
+            name,
+            value,
+            max: MAX_ELEMENTS,
+        })
     } else {
         Ok(())
     }

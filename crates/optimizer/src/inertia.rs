@@ -24,6 +24,7 @@ pub enum Inertia {
         w: f64,
     },
     /// Eq. 10 exactly as printed: ω = ω_min + (ω_max − ω_min) t / iter_max, which *grows*
+    /// (ω_min > ω_max is allowed and reverses it: the classic linearly decreasing weight)
     /// from near ω_min to ω_max.
     Linear {
         /// ω_min.

@@ -179,7 +179,7 @@ pub mod problem;
 pub mod pso;
 
 pub use acs::{Acs, AcsConfig, Pheromone, acs};
-pub use error::OptimizerError;
+pub use error::{MAX_COUNT, MAX_ELEMENTS, MAX_ITERATIONS, OptimizerError};
 pub use executor::{Outcome, Solver, Step, run};
 pub use inertia::Inertia;
 pub use observer::{Iteration, Observer, Trace};

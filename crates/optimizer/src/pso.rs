@@ -4,7 +4,9 @@ use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
-use crate::error::{OptimizerError, check_count, check_range};
+use crate::error::{
+    MAX_ITERATIONS, OptimizerError, check_count, check_count_in, check_elements, check_range,
+};
 use crate::executor::{Outcome, Solver, Step, run};
 use crate::inertia::Inertia;
 use crate::observer::{Observer, mean_std};
@@ -137,7 +139,7 @@ impl PsoConfig {
     /// α that is not finite or out of range.
     pub fn validate(&self) -> Result<(), OptimizerError> {
         check_count("particles", self.particles)?;
-        check_count("iterations", self.iterations)?;
+        check_count_in("iterations", self.iterations, MAX_ITERATIONS)?;
         check_range("c1", self.c1, 0.0, 10.0, "a finite value in [0, 10]")?;
         check_range("c2", self.c2, 0.0, 10.0, "a finite value in [0, 10]")?;
         self.inertia.validate()?;
@@ -582,8 +584,9 @@ impl<P: Problem + ?Sized> Solver<P> for ParticleSwarm {
     }
 
     fn init(&mut self, problem: &P, rng: &mut ChaCha8Rng) -> Result<Step, OptimizerError> {
-        bounds_of(problem, &mut self.lower, &mut self.upper)?;
         let (n, d) = (self.config.particles, problem.dimension());
+        check_elements("particles × dimension", n, d)?;
+        bounds_of(problem, &mut self.lower, &mut self.upper)?;
         self.n = n;
         self.d = d;
         self.range.clear();

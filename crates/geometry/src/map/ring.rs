@@ -45,12 +45,16 @@ pub(crate) struct Cleaned {
     /// Vertices exactly collinear with their neighbours (after repeated ones are gone),
     /// in input order.
     pub(crate) collinear: Vec<usize>,
+    /// The first collinear vertex where the boundary turns back on itself (a spike of
+    /// zero width), with its neighbours at the time: `(before, spike, after)`, input
+    /// indices. Such a boundary overlaps itself: the loader refuses it.
+    pub(crate) spike: Option<(usize, usize, usize)>,
 }
 
 /// Drops repeated consecutive vertices, then collinear consecutive ones, until no
 /// vertex is collinear with its two neighbours (or fewer than three remain). The
 /// collinear test is exact; a spike (a vertex where the boundary turns back on itself)
-/// counts as collinear and is dropped too.
+/// counts as collinear and is dropped too, but recorded in [`Cleaned::spike`].
 pub(crate) fn clean_ring(ring: &[Point]) -> Cleaned {
     let mut out = Cleaned::default();
     // Repeated vertices: keep the first of each run, and drop a closing repeat of the
@@ -70,12 +74,19 @@ pub(crate) fn clean_ring(ring: &[Point]) -> Cleaned {
     // Collinear vertices, with a stack; then the wrap-around.
     let collinear =
         |a: usize, b: usize, c: usize| orient(ring[a], ring[b], ring[c]) == Orientation::Collinear;
+    // For collinear a, b, c: whether the boundary turns back at b.
+    let reverses =
+        |a: usize, b: usize, c: usize| (ring[b] - ring[a]).dot(&(ring[c] - ring[b])) < 0.0;
+    let mut spike = None;
     let mut stack: Vec<usize> = Vec::with_capacity(distinct.len());
     for &i in &distinct {
         stack.push(i);
         while stack.len() >= 3 {
             let n = stack.len();
             if collinear(stack[n - 3], stack[n - 2], stack[n - 1]) {
+                if spike.is_none() && reverses(stack[n - 3], stack[n - 2], stack[n - 1]) {
+                    spike = Some((stack[n - 3], stack[n - 2], stack[n - 1]));
+                }
                 out.collinear.push(stack[n - 2]);
                 stack.remove(n - 2);
             } else {
@@ -93,9 +104,15 @@ pub(crate) fn clean_ring(ring: &[Point]) -> Cleaned {
         }
         let n = stack.len();
         if collinear(stack[n - 2], stack[n - 1], stack[front]) {
+            if spike.is_none() && reverses(stack[n - 2], stack[n - 1], stack[front]) {
+                spike = Some((stack[n - 2], stack[n - 1], stack[front]));
+            }
             out.collinear.push(stack[n - 1]);
             stack.pop();
         } else if collinear(stack[n - 1], stack[front], stack[front + 1]) {
+            if spike.is_none() && reverses(stack[n - 1], stack[front], stack[front + 1]) {
+                spike = Some((stack[n - 1], stack[front], stack[front + 1]));
+            }
             out.collinear.push(stack[front]);
             front += 1;
         } else {
@@ -103,6 +120,7 @@ pub(crate) fn clean_ring(ring: &[Point]) -> Cleaned {
         }
     }
     out.kept = stack.split_off(front);
+    out.spike = spike;
     // Fewer than 3 left: the rest are all collinear.
     out.repeated.sort_unstable();
     out.collinear.sort_unstable();

@@ -176,6 +176,17 @@ pub(crate) fn validate(
                 },
             ));
         }
+        // A boundary that turns straight back (a zero-width spike) overlaps itself.
+        if let Some((before, spike, after)) = cleaned.spike {
+            return Err(cx.err(
+                lines.vertex(o, spike),
+                MapErrorKind::SelfIntersecting {
+                    obstacle: o,
+                    first: (before, spike),
+                    second: (spike, after),
+                },
+            ));
+        }
         if let Some(&first) = cleaned.collinear.first() {
             notes.push(cx.note(
                 lines.vertex(o, first),

@@ -1097,3 +1097,26 @@ fn pinned_links_survive_loading() {
         }]
     );
 }
+
+#[test]
+fn a_boundary_that_turns_back_is_refused_not_trimmed() {
+    // A zero-width antenna (50,50) -> (50,99) -> (50,50): dropping it would delete a wall.
+    let text = "start = [5, 95]\ngoal = [95, 95]\n[bounds]\nmin = [0, 0]\nmax = [100, 100]\n\
+                [[obstacle]]\nvertices = [[10, 10], [90, 10], [90, 50], [50, 50], [50, 99], [50, 50], [10, 50]]\n";
+    let err = Map::from_toml_str(text, "antenna.toml", &Default::default()).unwrap_err();
+    assert!(
+        matches!(err.kind, MapErrorKind::SelfIntersecting { obstacle: 0, .. }),
+        "{err}"
+    );
+    let message = err.to_string();
+    assert!(message.contains("antenna.toml:7"), "{message}");
+    assert!(message.contains("obstacle 0"), "{message}");
+    // Back-tracking along an edge is the same.
+    let text = "start = [5, 95]\ngoal = [95, 95]\n[bounds]\nmin = [0, 0]\nmax = [100, 100]\n\
+                [[obstacle]]\nvertices = [[10, 10], [50, 10], [30, 10], [30, 30]]\n";
+    let err = Map::from_toml_str(text, "back.toml", &Default::default()).unwrap_err();
+    assert!(
+        matches!(err.kind, MapErrorKind::SelfIntersecting { .. }),
+        "{err}"
+    );
+}
