@@ -34,3 +34,9 @@ pub use polygon::{Bounds, Polygon};
 pub type Point = nalgebra::Point2<f64>;
 /// A vector in the plane.
 pub type Vector = nalgebra::Vector2<f64>;
+
+/// A hashable key of a point's exact coordinates (+0.0 and -0.0 are the same point),
+/// for finding the same point again, e.g. a vertex at the end of a link.
+pub fn point_key(p: Point) -> (u64, u64) {
+    ((p.x + 0.0).to_bits(), (p.y + 0.0).to_bits())
+}

@@ -4,7 +4,7 @@
 use std::collections::HashMap;
 
 use rcpso_geometry::predicates::{Orientation, on_segment, orient};
-use rcpso_geometry::{Decomposition, Point};
+use rcpso_geometry::{Decomposition, Point, point_key};
 
 use crate::error::PlanError;
 
@@ -27,11 +27,6 @@ pub(crate) struct Mesh<'a> {
     pub vertex_cells: Vec<Vec<usize>>,
     /// Per flat obstacle-vertex id: `(obstacle, vertex index)`.
     pub vertices: Vec<(usize, usize)>,
-}
-
-fn key(p: Point) -> (u64, u64) {
-    // +0.0 and -0.0 are the same point.
-    ((p.x + 0.0).to_bits(), (p.y + 0.0).to_bits())
 }
 
 impl<'a> Mesh<'a> {
@@ -62,7 +57,7 @@ impl<'a> Mesh<'a> {
         let mut ids: HashMap<(u64, u64), usize> = HashMap::new();
         for (o, poly) in dec.obstacles.iter().enumerate() {
             for (i, &v) in poly.vertices().iter().enumerate() {
-                ids.entry(key(v)).or_insert(vertices.len());
+                ids.entry(point_key(v)).or_insert(vertices.len());
                 vertices.push((o, i));
             }
         }
@@ -90,7 +85,10 @@ impl<'a> Mesh<'a> {
                 }));
             }
             across.push(acr);
-            let vid: Vec<Option<usize>> = vs.iter().map(|&v| ids.get(&key(v)).copied()).collect();
+            let vid: Vec<Option<usize>> = vs
+                .iter()
+                .map(|&v| ids.get(&point_key(v)).copied())
+                .collect();
             for id in vid.iter().flatten() {
                 if !vertex_cells[*id].contains(&c) {
                     vertex_cells[*id].push(c);

@@ -27,11 +27,22 @@ pub(crate) fn load_map(path: &Path) -> Result<Map, Failure> {
     Ok(map)
 }
 
-/// The MAKLINK decomposition; an error is the map's fault (an invalid pinned link).
+/// The MAKLINK decomposition. An invalid pinned link is the map's fault; a vertex the
+/// rule cannot resolve is ours.
 pub(crate) fn decompose(map: &Map, path: &Path) -> Result<Decomposition, Failure> {
-    rcpso_geometry::maklink::maklink(map)
-        .with_context(|| format!("{}: cannot decompose the free space", path.display()))
-        .map_err(bad_input)
+    use rcpso_geometry::maklink::MaklinkError;
+    rcpso_geometry::maklink::maklink(map).map_err(|e| {
+        let input_fault = matches!(e, MaklinkError::Pinned(_));
+        let e = anyhow::Error::new(e).context(format!(
+            "{}: cannot decompose the free space",
+            path.display()
+        ));
+        if input_fault {
+            bad_input(e)
+        } else {
+            Failure::Internal(e)
+        }
+    })
 }
 
 /// Writes `text` to `path`.

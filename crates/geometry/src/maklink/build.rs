@@ -10,7 +10,7 @@ use super::fan::Fan;
 use super::index::SegmentIndex;
 use super::{Link, LinkEnd, LinkKind, PinnedLinkError, PinnedLinkProblem, Wall};
 use crate::predicates::{Orientation, SegmentContact, orient, segment_contact};
-use crate::{Bounds, PinnedLink, Point, Polygon};
+use crate::{Bounds, PinnedLink, Point, Polygon, point_key};
 
 /// An end of a link while it is being built.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -55,11 +55,6 @@ pub(crate) struct FreeSpace<'a> {
 /// vertex end.
 const MIN_SINE: f64 = 1e-9;
 
-fn key(p: Point) -> (u64, u64) {
-    // +0.0 and -0.0 are the same point.
-    ((p.x + 0.0).to_bits(), (p.y + 0.0).to_bits())
-}
-
 impl<'a> FreeSpace<'a> {
     pub(crate) fn new(bounds: Bounds, obstacles: &'a [Polygon]) -> Self {
         let (w, h) = bounds.size();
@@ -93,7 +88,7 @@ impl<'a> FreeSpace<'a> {
         let by_position = positions
             .iter()
             .enumerate()
-            .map(|(g, &p)| (key(p), g))
+            .map(|(g, &p)| (point_key(p), g))
             .collect();
         FreeSpace {
             bounds,
@@ -153,7 +148,7 @@ impl<'a> FreeSpace<'a> {
 
     /// What a point of a pinned link is: an obstacle vertex or a wall point.
     fn resolve(&self, p: Point) -> Option<End> {
-        if let Some(&g) = self.by_position.get(&key(p)) {
+        if let Some(&g) = self.by_position.get(&point_key(p)) {
             return Some(End::Vertex(g));
         }
         let b = &self.bounds;

@@ -6,7 +6,7 @@ use std::collections::HashMap;
 
 use super::{Cell, Link, LinkEnd, Wall};
 use crate::predicates::{Orientation, orient};
-use crate::{Bounds, Point, Polygon};
+use crate::{Bounds, Point, Polygon, point_key};
 
 /// One direction of an edge of the subdivision, as seen from its tail node.
 #[derive(Clone, Copy, Debug)]
@@ -28,8 +28,7 @@ struct Subdivision {
 
 impl Subdivision {
     fn node(&mut self, p: Point) -> usize {
-        let key = ((p.x + 0.0).to_bits(), (p.y + 0.0).to_bits());
-        *self.by_position.entry(key).or_insert_with(|| {
+        *self.by_position.entry(point_key(p)).or_insert_with(|| {
             self.points.push(p);
             self.out.push(Vec::new());
             self.points.len() - 1
