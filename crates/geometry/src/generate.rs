@@ -28,6 +28,10 @@ use crate::polygon::signed_area;
 use crate::predicates::{Orientation, orient};
 use crate::{Bounds, Point};
 
+/// The smallest `size` [`generate`] takes: below it the decimal grid that coordinates are
+/// rounded to (a thousandth of a cell, at most 15 decimals) would merge vertices.
+pub const MIN_SIZE: f64 = 1e-6;
+
 /// The most obstacles [`generate`] makes.
 pub const MAX_OBSTACLES: usize = 1_000_000;
 
@@ -59,8 +63,8 @@ impl Default for GenerateOptions {
 /// Options that [`generate`] refuses.
 #[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
 pub enum GenerateError {
-    /// `size` is not a positive finite number up to [`MAX_COORDINATE`].
-    #[error("size {0} must be positive, finite and at most {MAX_COORDINATE:e}")]
+    /// `size` is not a finite number from [`MIN_SIZE`] to [`MAX_COORDINATE`].
+    #[error("size {0} must be finite, at least {MIN_SIZE:e} and at most {MAX_COORDINATE:e}")]
     Size(f64),
     /// `concave_share` is not in `[0, 1]`.
     #[error("concave share {0} must lie in [0, 1]")]
@@ -82,7 +86,7 @@ pub fn generate(options: &GenerateOptions) -> Result<MapSpec, GenerateError> {
         size,
         concave_share,
     } = *options;
-    if !(size.is_finite() && size > 0.0 && size <= MAX_COORDINATE) {
+    if !(size.is_finite() && size >= MIN_SIZE && size <= MAX_COORDINATE) {
         return Err(GenerateError::Size(size));
     }
     if !(0.0..=1.0).contains(&concave_share) {
@@ -295,6 +299,26 @@ fn make(shape: Shape, c: Point, e: f64, grid: &Grid, rng: &mut ChaCha8Rng) -> Ve
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn every_allowed_size_gives_a_valid_map() {
+        for size in [MIN_SIZE, 1e-3, 1.0, 360.0, 1e6, MAX_COORDINATE] {
+            for obstacles in [1, 50, 500] {
+                let options = GenerateOptions {
+                    obstacles,
+                    seed: 3,
+                    size,
+                    concave_share: 0.5,
+                };
+                let spec = generate(&options).unwrap_or_else(|e| panic!("{e}"));
+                let loaded = Map::from_spec(&spec, "generated", &MapOptions::default());
+                assert!(
+                    loaded.is_ok(),
+                    "size {size}, {obstacles} obstacles: {loaded:?}"
+                );
+            }
+        }
+    }
     use crate::map::{Map, MapOptions};
 
     #[test]
