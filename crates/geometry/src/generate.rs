@@ -86,7 +86,7 @@ pub fn generate(options: &GenerateOptions) -> Result<MapSpec, GenerateError> {
         size,
         concave_share,
     } = *options;
-    if !(size.is_finite() && size >= MIN_SIZE && size <= MAX_COORDINATE) {
+    if !(MIN_SIZE..=MAX_COORDINATE).contains(&size) {
         return Err(GenerateError::Size(size));
     }
     if !(0.0..=1.0).contains(&concave_share) {
