@@ -57,7 +57,7 @@ pub(crate) struct Args {
     /// Seed of the optimizer's random generator.
     #[arg(long, default_value_t = 0)]
     seed: u64,
-    /// Swarm size (PSO) or number of ants (ACS; default 10).
+    /// Swarm size (PSO; default 60) or number of ants (ACS; default 10).
     #[arg(long)]
     particles: Option<usize>,
     /// Iterations.
