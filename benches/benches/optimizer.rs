@@ -2,8 +2,8 @@
 //! settings on the paper's nine-link corridor, the cost of the evaluations alone (the
 //! floor), and RCPSO's scaling with the number of links.
 //!
-//! The corridor is the real one: an `rcpso_graph::Corridor` with the reference doc's nine
-//! links, S = (15, 335) and T = (315, 35), made into an optimizer problem by
+//! The corridor is the real one: the Dijkstra corridor of `maps/paper.toml` (the reference
+//! doc's nine links, S = (15, 335) to T = (315, 35)), made into an optimizer problem by
 //! `rcpso_experiments::problem::CorridorProblem`, exactly what `rcpso plan` optimizes.
 
 // criterion_group! defines an undocumented public function.
@@ -12,32 +12,14 @@
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use rcpso_benches::paper_corridor;
 use rcpso_experiments::problem::CorridorProblem;
 use rcpso_geometry::Point;
 use rcpso_graph::Corridor;
 use rcpso_optimizer::{AcsConfig, Problem, PsoConfig, acs, pso};
 
-/// The nine free links of the paper's Dijkstra path, in path order, oriented as its p.
-const LINKS: [([f64; 2], [f64; 2]); 9] = [
-    ([40.0, 288.0], [238.0, 311.0]),
-    ([66.0, 288.0], [238.0, 311.0]),
-    ([115.0, 275.0], [238.0, 311.0]),
-    ([170.0, 245.0], [212.0, 248.0]),
-    ([212.0, 248.0], [170.0, 170.0]),
-    ([234.0, 190.0], [170.0, 170.0]),
-    ([234.0, 190.0], [210.0, 170.0]),
-    ([183.0, 106.0], [234.0, 111.0]),
-    ([183.0, 45.0], [296.0, 111.0]),
-];
-
 fn pt([x, y]: [f64; 2]) -> Point {
     Point::new(x, y)
-}
-
-/// The paper's corridor, S = (15, 335) to T = (315, 35).
-fn paper() -> Corridor {
-    let links = LINKS.iter().map(|&(a, b)| (pt(a), pt(b))).collect();
-    Corridor::new(pt([15.0, 335.0]), pt([315.0, 35.0]), links)
 }
 
 /// A zig-zag corridor of `n` vertical links between (0, 0) and (n + 1, 0).
@@ -71,7 +53,7 @@ impl Problem for Scalar<'_> {
 }
 
 fn paper_runs(c: &mut Criterion) {
-    let corridor = paper();
+    let corridor = paper_corridor();
     let problem = CorridorProblem::new(&corridor);
     let scalar = Scalar(problem);
     let mut g = c.benchmark_group("paper_9_links");

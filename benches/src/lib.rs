@@ -6,7 +6,8 @@
 
 use rcpso_geometry::generate::{GenerateOptions, generate};
 use rcpso_geometry::map::MapOptions;
-use rcpso_geometry::{Map, Point, Polygon};
+use rcpso_geometry::{Map, Point, Polygon, maklink};
+use rcpso_graph::{Corridor, dijkstra_path};
 
 /// `maps/paper.toml`, loaded.
 pub fn paper_map() -> Map {
@@ -14,6 +15,17 @@ pub fn paper_map() -> Map {
     Map::from_toml_str(text, "maps/paper.toml", &MapOptions::default())
         .expect("maps/paper.toml loads")
         .map
+}
+
+/// The corridor of the paper map's Dijkstra path: the reference doc's nine links, in
+/// path order and orientation, from S = (15, 335) to T = (315, 35) (the graph crate's
+/// regression tests pin it down).
+pub fn paper_corridor() -> Corridor {
+    let map = paper_map();
+    let decomposition = maklink::maklink(&map).expect("the paper map decomposes");
+    dijkstra_path(&decomposition, map.start, map.goal)
+        .expect("the paper map has a path")
+        .corridor
 }
 
 /// A generated map with `obstacles` obstacles (seed 7, a quarter concave) on a square of
