@@ -74,20 +74,21 @@ pub(crate) fn clean_ring(ring: &[Point]) -> Cleaned {
     // Collinear vertices, with a stack; then the wrap-around.
     let collinear =
         |a: usize, b: usize, c: usize| orient(ring[a], ring[b], ring[c]) == Orientation::Collinear;
-    // For collinear a, b, c: whether the boundary turns back at b.
-    let reverses =
-        |a: usize, b: usize, c: usize| (ring[b] - ring[a]).dot(&(ring[c] - ring[b])) < 0.0;
-    let mut spike = None;
+    // Drops the middle of collinear a, b, c; records the first one where the boundary
+    // turns back (a spike).
+    let drop_middle = |out: &mut Cleaned, a: usize, b: usize, c: usize| {
+        if out.spike.is_none() && (ring[b] - ring[a]).dot(&(ring[c] - ring[b])) < 0.0 {
+            out.spike = Some((a, b, c));
+        }
+        out.collinear.push(b);
+    };
     let mut stack: Vec<usize> = Vec::with_capacity(distinct.len());
     for &i in &distinct {
         stack.push(i);
         while stack.len() >= 3 {
             let n = stack.len();
             if collinear(stack[n - 3], stack[n - 2], stack[n - 1]) {
-                if spike.is_none() && reverses(stack[n - 3], stack[n - 2], stack[n - 1]) {
-                    spike = Some((stack[n - 3], stack[n - 2], stack[n - 1]));
-                }
-                out.collinear.push(stack[n - 2]);
+                drop_middle(&mut out, stack[n - 3], stack[n - 2], stack[n - 1]);
                 stack.remove(n - 2);
             } else {
                 break;
@@ -104,23 +105,16 @@ pub(crate) fn clean_ring(ring: &[Point]) -> Cleaned {
         }
         let n = stack.len();
         if collinear(stack[n - 2], stack[n - 1], stack[front]) {
-            if spike.is_none() && reverses(stack[n - 2], stack[n - 1], stack[front]) {
-                spike = Some((stack[n - 2], stack[n - 1], stack[front]));
-            }
-            out.collinear.push(stack[n - 1]);
+            drop_middle(&mut out, stack[n - 2], stack[n - 1], stack[front]);
             stack.pop();
         } else if collinear(stack[n - 1], stack[front], stack[front + 1]) {
-            if spike.is_none() && reverses(stack[n - 1], stack[front], stack[front + 1]) {
-                spike = Some((stack[n - 1], stack[front], stack[front + 1]));
-            }
-            out.collinear.push(stack[front]);
+            drop_middle(&mut out, stack[n - 1], stack[front], stack[front + 1]);
             front += 1;
         } else {
             break;
         }
     }
     out.kept = stack.split_off(front);
-    out.spike = spike;
     // Fewer than 3 left: the rest are all collinear.
     out.repeated.sort_unstable();
     out.collinear.sort_unstable();
@@ -344,6 +338,14 @@ mod tests {
         ];
         let c = clean_ring(&ring);
         assert_eq!(c.collinear, vec![4]);
+        assert_eq!(
+            c.spike,
+            Some((3, 4, 0)),
+            "the boundary turns back at vertex 4"
+        );
+        // A plain collinear vertex is no spike.
+        let c = clean_ring(&[p(0.0, 0.0), p(1.0, 0.0), p(2.0, 0.0), p(2.0, 2.0)]);
+        assert_eq!((c.collinear, c.spike), (vec![1], None));
     }
 
     #[test]
