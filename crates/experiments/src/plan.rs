@@ -217,8 +217,7 @@ pub fn plan(
         _ => &dijkstra.corridor,
     };
     let optimum = exact_corridor(corridor)?;
-    let result = optimize(corridor, settings)?;
-    let (result, convergence, statistics) = result;
+    let (result, convergence, statistics) = optimize(corridor, settings)?;
     Ok(PlanRecord {
         map: map.name.clone(),
         dijkstra: PathRecord::new(dijkstra.length, &dijkstra.corridor, dijkstra.points.clone()),
