@@ -34,7 +34,7 @@ fn zigzag(n: usize) -> Corridor {
     Corridor::new(pt([0.0, 0.0]), pt([(n + 1) as f64, 0.0]), links)
 }
 
-/// The same problem with only the scalar `cost` (the trait's default `cost_batch`).
+/// The same problem with only the scalar `cost` (the trait's default `cost_columns`).
 struct Scalar<'a>(CorridorProblem<'a>);
 
 impl Problem for Scalar<'_> {
@@ -93,7 +93,7 @@ fn paper_runs(c: &mut Criterion) {
     });
     // The floor: the evaluations of a run and nothing else (60 points per batch).
     let xs: Vec<f64> = (0..60 * 9).map(|i| (i as f64 * 0.618_034) % 1.0).collect();
-    let mut out = vec![0.0; 60];
+    let (mut out, mut point) = (vec![0.0; 60], vec![0.0; 9]);
     for (name, batches) in [
         ("evaluations_basic_12060", 201),
         ("evaluations_rcpso_24060", 401),
@@ -101,7 +101,7 @@ fn paper_runs(c: &mut Criterion) {
         g.bench_function(name, |b| {
             b.iter(|| {
                 for _ in 0..batches {
-                    problem.cost_batch(black_box(&xs), &mut out);
+                    problem.cost_columns(black_box(&xs), &mut out, &mut point);
                 }
                 black_box(&out);
             })

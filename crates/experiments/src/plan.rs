@@ -72,7 +72,8 @@ pub struct PlanSettings {
     pub seed: u64,
     /// Swarm settings, for RCPSO and basic PSO. The variant's own parts (crossover and
     /// boundary handling) are set from [`PlanSettings::algorithm`], so only the shared
-    /// settings (particles, iterations, c1, c2, inertia, velocity limit) matter here.
+    /// settings (particles, iterations, c1, c2, inertia, random factors, velocity limit)
+    /// matter here.
     pub pso: PsoConfig,
     /// ACS settings.
     pub acs: AcsConfig,

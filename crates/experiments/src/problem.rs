@@ -48,16 +48,13 @@ impl Problem for CorridorProblem<'_> {
         self.corridor.length_at(x).unwrap_or(f64::INFINITY)
     }
 
-    /// [`Corridor::lengths_at`]: the dimension checked once per batch, then several rows
-    /// at a time in vector instructions, bit for bit what `cost` gives.
-    fn cost_batch(&self, xs: &[f64], costs: &mut [f64]) {
-        if self.corridor.lengths_at(xs, costs).is_err() {
-            // Not `costs.len()` rows of `dimension()` coordinates: row by row, as the
-            // trait's default would.
-            let d = self.dimension().max(1);
-            for (x, c) in xs.chunks(d).zip(costs.iter_mut()) {
-                *c = self.cost(x);
-            }
+    /// [`Corridor::lengths_at_columns`]: the dimension checked once per batch, then
+    /// several points at a time in vector instructions, bit for bit what `cost` gives.
+    fn cost_columns(&self, columns: &[f64], costs: &mut [f64], _point: &mut [f64]) {
+        if self.corridor.lengths_at_columns(columns, costs).is_err() {
+            // Not `costs.len()` points of `dimension()` coordinates: no path, as `cost`
+            // says of a point of the wrong dimension.
+            costs.fill(f64::INFINITY);
         }
     }
 }
@@ -92,11 +89,15 @@ mod tests {
             assert_eq!(cost, corridor.length_at(&x).unwrap());
         }
         assert_eq!(problem.cost(&[0.5]), f64::INFINITY);
-        let xs = [0.0, 0.0, 0.25, 0.9, 1.0, 0.5, 0.3, 0.1, 0.7, 0.2];
+        // Five points, coordinate after coordinate.
+        let columns = [0.0, 0.25, 1.0, 0.3, 0.7, 0.0, 0.9, 0.5, 0.1, 0.2];
         let mut costs = [0.0; 5];
-        problem.cost_batch(&xs, &mut costs);
-        for (x, c) in xs.chunks_exact(2).zip(costs) {
-            assert_eq!(c.to_bits(), problem.cost(x).to_bits());
+        problem.cost_columns(&columns, &mut costs, &mut [0.0; 2]);
+        for (i, c) in costs.into_iter().enumerate() {
+            let x = [columns[i], columns[5 + i]];
+            assert_eq!(c.to_bits(), problem.cost(&x).to_bits());
         }
+        problem.cost_columns(&columns[..9], &mut costs, &mut [0.0; 2]);
+        assert_eq!(costs, [f64::INFINITY; 5]);
     }
 }

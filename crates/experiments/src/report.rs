@@ -5,7 +5,9 @@
 use std::fmt::Write as _;
 
 use rcpso_geometry::Point;
-use rcpso_optimizer::{AcsConfig, Boundary, CrossoverOperator, CrossoverPartner, PsoConfig};
+use rcpso_optimizer::{
+    AcsConfig, Boundary, CrossoverOperator, CrossoverPartner, PsoConfig, RandomFactors,
+};
 use serde::Serialize;
 
 use crate::chart::{Band, Dots, LegendAt, Line, Panel, Rgb, chart_svg};
@@ -972,6 +974,11 @@ impl Reproduction {
         );
         let _ = writeln!(
             s,
+            "- **r1 and r2** (Eq. 1; the paper: \"two random number between 0 and 1\"): {}.",
+            factors_text(c.rcpso.random_factors)
+        );
+        let _ = writeln!(
+            s,
             "- **ω_min = {}, ω_max = {}** for ω2 and ω3 (our assumption: the paper gives none). ω2 is \
              Eq. 10 exactly as printed, so it *grows* from ω_min to ω_max; ω3 is Eq. 11, falling from \
              ω_max towards ω_min (ω_max/ω_min)^(1/11). t runs from 1 to iter_max (Fig. 5).",
@@ -1010,7 +1017,7 @@ impl Reproduction {
         );
         let _ = writeln!(
             s,
-            "- Everything else (initial velocities, r1 and r2 per particle and coordinate, the \
+            "- Everything else (initial velocities, the 16-bit random factors, the \
              tested alternatives and why these choices) is documented in the `rcpso-optimizer` \
              crate docs; the complete settings of every configuration are in `records.json`.\n"
         );
@@ -1422,6 +1429,19 @@ fn crossover_text(c: &PsoConfig) -> String {
     format!(
         "{op}, crossing every personal best with {partner} each iteration; the child replaces the personal best only if strictly shorter"
     )
+}
+
+fn factors_text(factors: RandomFactors) -> &'static str {
+    match factors {
+        RandomFactors::PerParticle => {
+            "one pair per particle and iteration, shared by all its coordinates (Eq. 1 as \
+             printed: r1 and r2 carry no coordinate index), each from 16 random bits"
+        }
+        RandomFactors::PerCoordinate => {
+            "a pair per particle and coordinate (Kennedy and Eberhart's reading), each from 16 \
+             random bits"
+        }
+    }
 }
 
 fn boundary_text(b: Boundary) -> &'static str {

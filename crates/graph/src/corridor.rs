@@ -1,13 +1,46 @@
 //! Corridors: the optimizers' problem, an ordered list of oriented links between a start
 //! and a goal, with one parameter `p_i` in `[0, 1]` per link.
 
+use multiversion::multiversion;
 use rcpso_geometry::Point;
 use serde::{Deserialize, Serialize};
 
 use crate::error::CorridorError;
 
-/// Rows that [`Corridor::lengths_at`] evaluates together.
+/// Parameter vectors that [`Corridor::lengths_at_columns`] evaluates together.
 pub const BATCH_LANES: usize = 4;
+
+/// [`Corridor::lengths_at_columns`] for the first `lengths.len()` vectors of `ps` (a
+/// multiple of [`BATCH_LANES`]; `ps` holds `ps.len() / dimension` vectors), a group of
+/// lanes at a time. Compiled for SSE2 and for AVX2, chosen at run time by what the
+/// processor has: the same operations in the same order, so the same bits.
+#[multiversion(targets("x86_64+avx2"))]
+fn lengths_of_groups(corridor: &Corridor, ps: &[f64], lengths: &mut [f64]) {
+    let n = ps.len() / corridor.links.len().max(1);
+    for (group, out) in lengths.chunks_exact_mut(BATCH_LANES).enumerate() {
+        let first = group * BATCH_LANES;
+        let mut px = [corridor.start.x; BATCH_LANES];
+        let mut py = [corridor.start.y; BATCH_LANES];
+        let mut total = [0.0; BATCH_LANES];
+        for (j, &(a, b)) in corridor.links.iter().enumerate() {
+            let (ax, ay, ux, uy) = (a.x, a.y, b.x - a.x, b.y - a.y);
+            let t = &ps[j * n + first..j * n + first + BATCH_LANES];
+            // One small loop per operation: the shape the compiler vectorizes.
+            let qx: [f64; BATCH_LANES] = std::array::from_fn(|l| ax + ux * t[l]);
+            let qy: [f64; BATCH_LANES] = std::array::from_fn(|l| ay + uy * t[l]);
+            for l in 0..BATCH_LANES {
+                let (dx, dy) = (qx[l] - px[l], qy[l] - py[l]);
+                total[l] += (dx * dx + dy * dy).sqrt();
+            }
+            px = qx;
+            py = qy;
+        }
+        for l in 0..BATCH_LANES {
+            let (dx, dy) = (corridor.goal.x - px[l], corridor.goal.y - py[l]);
+            out[l] = total[l] + (dx * dx + dy * dy).sqrt();
+        }
+    }
+}
 
 /// An ordered, oriented sequence of free links from `start` to `goal`.
 ///
@@ -90,62 +123,35 @@ impl Corridor {
         Ok(self.length_unchecked(p))
     }
 
-    /// The lengths at many parameter vectors at once: `ps` holds `lengths.len()` vectors
-    /// of [`Corridor::dimension`] entries each, one after the other (row-major), and
-    /// `lengths[i]` receives [`Corridor::length_at`] of row `i`, bit for bit.
+    /// The lengths at many parameter vectors at once, stored link after link
+    /// (column-major): `ps[j * lengths.len() + i]` is entry `j` of vector `i`, and
+    /// `lengths[i]` receives [`Corridor::length_at`] of vector `i`, bit for bit.
     ///
-    /// The dimension is checked once for the whole batch; rows are then evaluated
+    /// The dimension is checked once for the whole batch; vectors are then evaluated
     /// [`BATCH_LANES`] at a time with the same operations in the same order as
-    /// `length_at`, which the compiler packs into vector instructions (two square roots
-    /// per instruction with the baseline x86-64 SSE2). This is what the optimizers call
-    /// on a whole swarm.
+    /// `length_at`, reading each link's entries of the group as one contiguous run, which
+    /// the compiler packs into vector instructions (two square roots per instruction with
+    /// the baseline x86-64 SSE2). This is what the particle swarms call on a whole swarm,
+    /// which they store this way.
     ///
     /// # Errors
     /// [`CorridorError::Dimension`] if `ps.len()` is not `lengths.len() × dimension()`
     /// (`expected` is then that product).
     ///
     /// # Complexity
-    /// O(k) time per row, no allocation.
-    pub fn lengths_at(&self, ps: &[f64], lengths: &mut [f64]) -> Result<(), CorridorError> {
-        let k = self.links.len();
-        if ps.len() != lengths.len() * k {
+    /// O(k) time per vector, no allocation.
+    pub fn lengths_at_columns(&self, ps: &[f64], lengths: &mut [f64]) -> Result<(), CorridorError> {
+        let (k, n) = (self.links.len(), lengths.len());
+        if ps.len() != n * k {
             return Err(CorridorError::Dimension {
-                expected: lengths.len() * k,
+                expected: n * k,
                 got: ps.len(),
             });
         }
-        if k == 0 {
-            lengths.fill(self.length_unchecked(&[]));
-            return Ok(());
-        }
-        let mut blocks = ps
-            .chunks_exact(BATCH_LANES * k)
-            .zip(lengths.chunks_exact_mut(BATCH_LANES));
-        for (block, out) in &mut blocks {
-            let mut px = [self.start.x; BATCH_LANES];
-            let mut py = [self.start.y; BATCH_LANES];
-            let mut total = [0.0; BATCH_LANES];
-            for (j, &(a, b)) in self.links.iter().enumerate() {
-                let (ax, ay, ux, uy) = (a.x, a.y, b.x - a.x, b.y - a.y);
-                // One small loop per operation: the shape the compiler vectorizes.
-                let t: [f64; BATCH_LANES] = std::array::from_fn(|l| block[l * k + j]);
-                let qx: [f64; BATCH_LANES] = std::array::from_fn(|l| ax + ux * t[l]);
-                let qy: [f64; BATCH_LANES] = std::array::from_fn(|l| ay + uy * t[l]);
-                for l in 0..BATCH_LANES {
-                    let (dx, dy) = (qx[l] - px[l], qy[l] - py[l]);
-                    total[l] += (dx * dx + dy * dy).sqrt();
-                }
-                px = qx;
-                py = qy;
-            }
-            for l in 0..BATCH_LANES {
-                let (dx, dy) = (self.goal.x - px[l], self.goal.y - py[l]);
-                out[l] = total[l] + (dx * dx + dy * dy).sqrt();
-            }
-        }
-        let done = lengths.len() / BATCH_LANES * BATCH_LANES;
-        for (p, length) in ps[done * k..].chunks_exact(k).zip(&mut lengths[done..]) {
-            *length = self.length_unchecked(p);
+        let full = n / BATCH_LANES * BATCH_LANES;
+        lengths_of_groups(self, ps, &mut lengths[..full]);
+        for (i, length) in lengths.iter_mut().enumerate().skip(full) {
+            *length = self.length_of((0..k).map(|j| ps[j * n + i]));
         }
         Ok(())
     }
@@ -155,9 +161,14 @@ impl Corridor {
     /// missing ones would drop links, silently).
     fn length_unchecked(&self, p: &[f64]) -> f64 {
         debug_assert_eq!(p.len(), self.links.len());
+        self.length_of(p.iter().copied())
+    }
+
+    /// The length through the links at parameters `p`, one per link in order.
+    fn length_of(&self, p: impl Iterator<Item = f64>) -> f64 {
         let (mut px, mut py) = (self.start.x, self.start.y);
         let mut total = 0.0;
-        for (&(a, b), &t) in self.links.iter().zip(p) {
+        for (&(a, b), t) in self.links.iter().zip(p) {
             let qx = a.x + (b.x - a.x) * t;
             let qy = a.y + (b.y - a.y) * t;
             let (dx, dy) = (qx - px, qy - py);
@@ -258,13 +269,14 @@ mod tests {
                 .map(|i| ((i as f64 * 0.618_034) % 1.3) - 0.15)
                 .collect();
             let mut lengths = vec![f64::NAN; rows];
-            assert_eq!(c.lengths_at(&ps, &mut lengths), Ok(()));
-            for (p, l) in ps.chunks_exact(3).zip(&lengths) {
-                assert_eq!(c.length_at(p).map(f64::to_bits), Ok(l.to_bits()));
+            assert_eq!(c.lengths_at_columns(&ps, &mut lengths), Ok(()));
+            for (i, l) in lengths.iter().enumerate() {
+                let p = [ps[i], ps[rows + i], ps[2 * rows + i]];
+                assert_eq!(c.length_at(&p).map(f64::to_bits), Ok(l.to_bits()));
             }
         }
         assert_eq!(
-            c.lengths_at(&[0.5; 5], &mut [0.0; 2]),
+            c.lengths_at_columns(&[0.5; 5], &mut [0.0; 2]),
             Err(CorridorError::Dimension {
                 expected: 6,
                 got: 5
@@ -272,7 +284,7 @@ mod tests {
         );
         let straight = Corridor::new(pt(0.0, 0.0), pt(3.0, 4.0), vec![]);
         let mut lengths = [0.0; 3];
-        assert_eq!(straight.lengths_at(&[], &mut lengths), Ok(()));
+        assert_eq!(straight.lengths_at_columns(&[], &mut lengths), Ok(()));
         assert_eq!(lengths, [5.0; 3]);
     }
 

@@ -185,5 +185,6 @@ pub use inertia::Inertia;
 pub use observer::{Iteration, Observer, Trace};
 pub use problem::{FnProblem, LegProblem, Problem};
 pub use pso::{
-    Boundary, Crossover, CrossoverOperator, CrossoverPartner, ParticleSwarm, PsoConfig, pso,
+    Boundary, Crossover, CrossoverOperator, CrossoverPartner, ParticleSwarm, PsoConfig,
+    RandomFactors, pso,
 };

@@ -5,11 +5,11 @@ use crate::error::OptimizerError;
 /// A minimization problem over a box: `dimension` real coordinates, each in
 /// `[lower_bound(j), upper_bound(j)]`, and a cost to minimize.
 ///
-/// The optimizers call [`Problem::cost_batch`] on a whole population at once; its default
-/// calls [`Problem::cost`] once per row. Implement `cost_batch` yourself when evaluating
-/// several points together is faster (for example to let the compiler vectorize across
-/// points); it must give exactly what `cost` gives, row by row, or runs stop being
-/// reproducible across implementations.
+/// The particle swarms call [`Problem::cost_columns`] on a whole swarm at once; its
+/// default calls [`Problem::cost`] once per point. Implement `cost_columns` yourself when
+/// evaluating several points together is faster (for example to let the compiler
+/// vectorize across points); it must give exactly what `cost` gives, point by point, or
+/// runs stop being reproducible across implementations.
 ///
 /// A cost that is NaN is treated as worse than every other cost.
 pub trait Problem {
@@ -25,16 +25,25 @@ pub trait Problem {
     /// The cost of the point `x` (`x.len() == self.dimension()`).
     fn cost(&self, x: &[f64]) -> f64;
 
-    /// The costs of many points: `xs` holds `costs.len()` points of
-    /// [`Problem::dimension`] coordinates each, one after the other (row-major), and
-    /// `costs[i]` receives the cost of row `i`.
+    /// The costs of many points stored coordinate after coordinate (column-major):
+    /// coordinate `j` of point `i` is `columns[j * costs.len() + i]`, and `costs[i]`
+    /// receives the cost of point `i`. `point` (of [`Problem::dimension`] coordinates) is
+    /// scratch space for implementations that evaluate one point at a time, as the default
+    /// does, so that nothing allocates.
+    ///
+    /// The swarms store their particles this way: a coordinate of the whole swarm is one
+    /// contiguous run, which vector instructions process several points at a time.
     ///
     /// # Complexity
-    /// The default makes `costs.len()` calls to [`Problem::cost`] and allocates nothing.
-    fn cost_batch(&self, xs: &[f64], costs: &mut [f64]) {
-        let d = self.dimension();
-        for (x, c) in xs.chunks_exact(d).zip(costs.iter_mut()) {
-            *c = self.cost(x);
+    /// The default gathers each point into `point` and makes `costs.len()` calls to
+    /// [`Problem::cost`]; it allocates nothing.
+    fn cost_columns(&self, columns: &[f64], costs: &mut [f64], point: &mut [f64]) {
+        let n = costs.len();
+        for (i, c) in costs.iter_mut().enumerate() {
+            for (j, coordinate) in point.iter_mut().enumerate() {
+                *coordinate = columns[j * n + i];
+            }
+            *c = self.cost(point);
         }
     }
 }
@@ -88,8 +97,8 @@ impl<P: Problem + ?Sized> Problem for &P {
     fn cost(&self, x: &[f64]) -> f64 {
         (**self).cost(x)
     }
-    fn cost_batch(&self, xs: &[f64], costs: &mut [f64]) {
-        (**self).cost_batch(xs, costs)
+    fn cost_columns(&self, columns: &[f64], costs: &mut [f64], point: &mut [f64]) {
+        (**self).cost_columns(columns, costs, point)
     }
 }
 
@@ -215,12 +224,20 @@ mod tests {
     }
 
     #[test]
-    fn default_batch_matches_cost() {
+    fn default_columns_match_cost() {
         let p = FnProblem::new(vec![0.0; 2], vec![1.0; 2], |x: &[f64]| x[0] * 10.0 + x[1])
             .unwrap_or_else(|e| panic!("{e}"));
-        let xs = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6];
+        // Points (0.1, 0.4), (0.2, 0.5), (0.3, 0.6), coordinate after coordinate.
+        let columns = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6];
         let mut c = [0.0; 3];
-        p.cost_batch(&xs, &mut c);
-        assert_eq!(c, [p.cost(&xs[0..2]), p.cost(&xs[2..4]), p.cost(&xs[4..6])]);
+        p.cost_columns(&columns, &mut c, &mut [0.0; 2]);
+        assert_eq!(
+            c,
+            [
+                p.cost(&[0.1, 0.4]),
+                p.cost(&[0.2, 0.5]),
+                p.cost(&[0.3, 0.6])
+            ]
+        );
     }
 }

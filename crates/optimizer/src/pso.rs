@@ -1,5 +1,6 @@
 //! Particle swarm optimization (Eq. 1) with the paper's two variants: RCPSO and basic PSO.
 
+use multiversion::multiversion;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -21,6 +22,21 @@ pub enum Boundary {
     /// Re-sample it uniformly inside its bounds: `x = lower + (upper − lower) · rand`
     /// (Eq. 9 with the lower bound added; RCPSO). The velocity is kept.
     Resample,
+}
+
+/// How many random factors r1, r2 Eq. 1 draws, each from 16 random bits ([`unit16`]).
+/// The paper says only "r1 and r2 are two random numbers between 0 and 1".
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RandomFactors {
+    /// One pair per particle and iteration, shared by all its coordinates: Eq. 1 as
+    /// printed, r1 and r2 without a coordinate index (the paper's settings).
+    #[default]
+    PerParticle,
+    /// A pair per particle and coordinate: Kennedy and Eberhart's reading, and what the
+    /// widely used Python library the speed target compares with does. `d` times the
+    /// random bytes.
+    PerCoordinate,
 }
 
 /// The GA crossover operator RCPSO applies to every personal best each iteration.
@@ -91,6 +107,9 @@ pub struct PsoConfig {
     pub velocity_limit: Option<f64>,
     /// Out-of-bounds handling.
     pub boundary: Boundary,
+    /// How many random factors r1, r2 each iteration draws.
+    #[serde(default)]
+    pub random_factors: RandomFactors,
     /// Crossover of personal bests (RCPSO), or none (basic PSO).
     pub crossover: Option<Crossover>,
 }
@@ -116,6 +135,7 @@ impl PsoConfig {
             },
             velocity_limit: None,
             boundary: Boundary::Resample,
+            random_factors: RandomFactors::PerParticle,
             crossover: Some(Crossover {
                 operator: CrossoverOperator::Blend { alpha: 1.0 },
                 partner: CrossoverPartner::GlobalBest,
@@ -190,13 +210,18 @@ fn level(bits: u16) -> f64 {
 
 /// A particle swarm: the state and buffers of a [`PsoConfig`] run.
 ///
-/// Positions, velocities and personal bests are stored particle after particle
-/// (row-major); all buffers are sized in [`Solver::init`] and reused by later runs.
+/// Positions, velocities and personal bests are stored coordinate after coordinate
+/// (column-major: coordinate `j` of particle `i` at `j · particles + i`), so that each
+/// coordinate of the whole swarm is one contiguous run that Eq. 1, the crossover and the
+/// evaluation ([`Problem::cost_columns`]) process several particles at a time in vector
+/// instructions, against the global best and the bounds as plain numbers. All buffers are
+/// sized in [`Solver::init`] and reused by later runs.
 ///
 /// # Complexity
 /// Per iteration: `n` cost evaluations (basic PSO) or `2n` (RCPSO: the crossover
-/// children, then the moved particles), `O(n·d)` other work and `4·n·d` random bytes for
-/// r1 and r2; no allocation.
+/// children, then the moved particles), `O(n·d)` other work, and `4·n·d` random bytes
+/// for r1 and r2 ([`RandomFactors::PerCoordinate`]) or `4·n`
+/// ([`RandomFactors::PerParticle`]); no allocation.
 #[derive(Debug, Clone)]
 pub struct ParticleSwarm {
     config: PsoConfig,
@@ -213,17 +238,19 @@ pub struct ParticleSwarm {
     pb_cost: Vec<f64>,
     gb: Vec<f64>,
     gb_cost: f64,
-    /// `gb`, `vmax`, `lower` and `upper` repeated once per particle, so that Eq. 1 runs as
-    /// one flat loop over all coordinates of the swarm.
-    gb_rows: Vec<f64>,
-    /// `gb` changed since `gb_rows` was last tiled.
-    gb_rows_stale: bool,
-    vmax_rows: Vec<f64>,
-    lower_rows: Vec<f64>,
-    upper_rows: Vec<f64>,
     child: Vec<f64>,
     child_cost: Vec<f64>,
+    /// Which particles [`keep_better`] found better than their personal best: all ones
+    /// or all zeros.
+    wins: Vec<u64>,
+    /// Eq. 1's `c1·r1` and `c2·r2`: one per particle ([`RandomFactors::PerParticle`])
+    /// or one per coordinate of the swarm.
+    a: Vec<f64>,
+    b: Vec<f64>,
+    /// Random bits: r1 then r2 of Eq. 1, or the crossover's draws.
     r: Vec<u16>,
+    /// Scratch space of one point for [`Problem::cost_columns`].
+    point: Vec<f64>,
 }
 
 impl ParticleSwarm {
@@ -248,14 +275,13 @@ impl ParticleSwarm {
             pb_cost: Vec::new(),
             gb: Vec::new(),
             gb_cost: f64::NAN,
-            gb_rows: Vec::new(),
-            gb_rows_stale: true,
-            vmax_rows: Vec::new(),
-            lower_rows: Vec::new(),
-            upper_rows: Vec::new(),
             child: Vec::new(),
             child_cost: Vec::new(),
+            wins: Vec::new(),
+            a: Vec::new(),
+            b: Vec::new(),
             r: Vec::new(),
+            point: Vec::new(),
         })
     }
 
@@ -264,14 +290,21 @@ impl ParticleSwarm {
         &self.config
     }
 
-    /// Current positions, particle after particle (`particles × dimension`).
+    /// Current positions, coordinate after coordinate (`dimension × particles`,
+    /// column-major: coordinate `j` of particle `i` at `j · particles + i`).
     pub fn positions(&self) -> &[f64] {
         &self.x
     }
 
-    /// Current personal bests, particle after particle.
+    /// Current personal bests, coordinate after coordinate, like
+    /// [`ParticleSwarm::positions`].
     pub fn personal_bests(&self) -> &[f64] {
         &self.pb
+    }
+
+    /// The position of particle `i` (`i < particles`), coordinate by coordinate.
+    pub fn position(&self, i: usize) -> impl Iterator<Item = f64> + '_ {
+        self.x.iter().skip(i).step_by(self.n.max(1)).copied()
     }
 
     /// Best cost found so far (NaN before the first run).
@@ -294,27 +327,8 @@ impl ParticleSwarm {
             best_cost = if wins { c } else { best_cost };
         }
         self.gb_cost = best_cost;
-        self.gb
-            .copy_from_slice(&self.pb[best * self.d..(best + 1) * self.d]);
-        self.gb_rows_stale = true;
-    }
-
-    /// Repeats `gb` once per particle in `gb_rows`, if it changed since the last time:
-    /// at most once per use instead of once per improvement, and by doubling (about
-    /// log2(n) copies instead of n).
-    fn tile_global_best(&mut self) {
-        if !self.gb_rows_stale {
-            return;
-        }
-        self.gb_rows_stale = false;
-        let d = self.d;
-        let rows = &mut self.gb_rows;
-        rows[..d].copy_from_slice(&self.gb);
-        let mut filled = d;
-        while filled < rows.len() {
-            let count = filled.min(rows.len() - filled);
-            rows.copy_within(..count, filled);
-            filled += count;
+        for (g, column) in self.gb.iter_mut().zip(self.pb.chunks_exact(self.n)) {
+            *g = column[best];
         }
     }
 
@@ -334,16 +348,16 @@ impl ParticleSwarm {
         {
             self.blend_with_global_best(alpha);
         } else {
-            self.cross_row_by_row(cx, rng);
+            self.cross_particle_by_particle(cx, rng);
         }
-        problem.cost_batch(&self.child, &mut self.child_cost);
+        problem.cost_columns(&self.child, &mut self.child_cost, &mut self.point);
         let improved = keep_better(
-            d,
             &self.child,
             &self.child_cost,
             &mut self.pb,
             &mut self.pb_cost,
             self.gb_cost,
+            &mut self.wins,
         );
         if improved {
             self.refresh_global_best();
@@ -351,224 +365,251 @@ impl ParticleSwarm {
         n as u64
     }
 
-    /// BLX-α of every personal best with the global best (the default crossover), as
-    /// one flat loop over all coordinates of the swarm, `u` already in `r[..n·d]`.
+    /// BLX-α of every personal best with the global best (the default crossover), a
+    /// coordinate of the swarm at a time, `u` already in `r[..n·d]`.
     fn blend_with_global_best(&mut self, alpha: f64) {
-        self.tile_global_best();
-        let m = self.n * self.d;
+        let n = self.n;
         // (1 + 2α)·spread·unit16(u), as (1 + 2α)·2^-16·spread·level(u): the same bits.
         let width = (1.0 + 2.0 * alpha) * UNIT16;
-        let child = &mut self.child[..m];
-        let (pb, gb, us) = (&self.pb[..m], &self.gb_rows[..m], &self.r[..m]);
-        let (lo, hi) = (&self.lower_rows[..m], &self.upper_rows[..m]);
-        for k in 0..m {
-            let (a, b) = (pb[k], gb[k]);
-            // For non-NaN a, b (positions always are) the same bits as `if a <= b { a }
-            // else { b }`, signed zeros included, in the operand order of one SSE2 `minpd`.
-            let min = if b < a { b } else { a };
-            // `b − a` when `a ≤ b`, else `a − b`: the same bits as |a − b|.
-            let spread = (a - b).abs();
-            let y = min - alpha * spread + width * spread * level(us[k]);
-            child[k] = clamp(y, lo[k], hi[k]);
+        let columns = self
+            .child
+            .chunks_exact_mut(n)
+            .zip(self.pb.chunks_exact(n).zip(self.r.chunks_exact(n)));
+        for (j, (child, (pb, us))) in columns.enumerate() {
+            let bounds = (self.lower[j], self.upper[j]);
+            blend_column(alpha, width, self.gb[j], bounds, pb, us, child);
         }
     }
 
     /// Every other operator and partner, particle by particle, `u` (BLX-α) already in
-    /// `r[..n·d]`.
-    fn cross_row_by_row(&mut self, cx: Crossover, rng: &mut ChaCha8Rng) {
+    /// `r[..n·d]`, coordinate after coordinate like the positions.
+    fn cross_particle_by_particle(&mut self, cx: Crossover, rng: &mut ChaCha8Rng) {
         let (n, d) = (self.n, self.d);
         for i in 0..n {
-            let partner: &[f64] = match cx.partner {
-                CrossoverPartner::GlobalBest => &self.gb,
+            // The partner's coordinate j is `from[j · stride + offset]`.
+            let (from, stride, offset): (&[f64], usize, usize) = match cx.partner {
                 CrossoverPartner::RandomPersonalBest if n > 1 => {
                     let mut k = rng.random_range(0..n - 1);
                     if k >= i {
                         k += 1;
                     }
-                    &self.pb[k * d..(k + 1) * d]
+                    (&self.pb, n, k)
                 }
-                CrossoverPartner::RandomPersonalBest => &self.gb,
+                CrossoverPartner::GlobalBest | CrossoverPartner::RandomPersonalBest => {
+                    (&self.gb, 1, 0)
+                }
             };
-            let parent = &self.pb[i * d..(i + 1) * d];
-            let child = &mut self.child[i * d..(i + 1) * d];
+            let (pb, child) = (&self.pb, &mut self.child);
+            let genes = (0..d).map(|j| (j * n + i, pb[j * n + i], from[j * stride + offset]));
             match cx.operator {
                 CrossoverOperator::Arithmetic => {
                     let lambda: f64 = rng.random();
-                    for ((c, &a), &b) in child.iter_mut().zip(parent).zip(partner) {
-                        *c = lambda * a + (1.0 - lambda) * b;
+                    for (k, a, b) in genes {
+                        child[k] = lambda * a + (1.0 - lambda) * b;
                     }
                 }
                 CrossoverOperator::Uniform => {
                     let mut bits = 0u64;
-                    for (j, ((c, &a), &b)) in child.iter_mut().zip(parent).zip(partner).enumerate()
-                    {
+                    for (j, (k, a, b)) in genes.enumerate() {
                         if j % 64 == 0 {
                             bits = rng.random::<u64>();
                         }
-                        *c = if bits & 1 == 1 { b } else { a };
+                        child[k] = if bits & 1 == 1 { b } else { a };
                         bits >>= 1;
                     }
                 }
                 CrossoverOperator::Blend { alpha } => {
-                    let us = &self.r[i * d..(i + 1) * d];
-                    let genes = child
-                        .iter_mut()
-                        .zip(parent.iter().zip(partner))
-                        .zip(us)
-                        .zip(self.lower.iter().zip(&self.upper));
-                    for (((c, (&a, &b)), &u), (&lo, &hi)) in genes {
+                    for (j, (k, a, b)) in genes.enumerate() {
                         let (min, spread) = if a <= b { (a, b - a) } else { (b, a - b) };
-                        let y = min - alpha * spread + (1.0 + 2.0 * alpha) * spread * unit16(u);
-                        *c = clamp(y, lo, hi);
+                        let y =
+                            min - alpha * spread + (1.0 + 2.0 * alpha) * spread * unit16(self.r[k]);
+                        child[k] = clamp(y, self.lower[j], self.upper[j]);
                     }
                 }
             }
         }
     }
 
-    /// Eq. 1 for every particle, then the boundary rule: flat loops over all
-    /// coordinates of the swarm (the compiler packs them into vector instructions), in
-    /// blocks of [`MOVE_BLOCK`] coordinates so that re-sampling only revisits the rare
-    /// blocks where a coordinate left its bounds.
+    /// Eq. 1 for every particle, then the boundary rule, a coordinate of the swarm at a
+    /// time (the compiler packs the particles into vector instructions); re-sampling
+    /// revisits only the coordinates where a particle left its bounds.
     fn move_particles(&mut self, t: usize, rng: &mut ChaCha8Rng) {
         let w = self.config.inertia.weight(t, self.config.iterations);
-        let scaled = (w, self.config.c1 * UNIT16, self.config.c2 * UNIT16);
-        rng.fill(&mut self.r[..]);
-        self.tile_global_best();
-        let m = self.n * self.d;
-        let (r1, r2) = self.r.split_at(m);
+        let n = self.n;
+        let draws = self.a.len();
+        rng.fill(&mut self.r[..2 * draws]);
+        let (r1, r2) = self.r[..2 * draws].split_at(draws);
+        factors(self.config.c1, r1, &mut self.a);
+        factors(self.config.c2, r2, &mut self.b);
         let limited = self.config.velocity_limit.is_some();
-        let mut start = 0;
-        // Clamping needs no second look: one block.
-        let block = match self.config.boundary {
-            Boundary::Clamp => m,
-            Boundary::Resample => MOVE_BLOCK,
-        };
-        while start < m {
-            let end = (start + block).min(m);
-            let x = &mut self.x[start..end];
-            let v = &mut self.v[start..end];
-            let (pb, gb) = (&self.pb[start..end], &self.gb_rows[start..end]);
-            let (r1, r2) = (&r1[start..end], &r2[start..end]);
-            let vmax = &self.vmax_rows[start..end];
-            let (lo, hi) = (&self.lower_rows[start..end], &self.upper_rows[start..end]);
-            match (self.config.boundary, limited) {
-                (Boundary::Clamp, false) => {
-                    eq1::<false, true>(scaled, x, v, pb, gb, r1, r2, vmax, lo, hi);
-                }
-                (Boundary::Clamp, true) => {
-                    eq1::<true, true>(scaled, x, v, pb, gb, r1, r2, vmax, lo, hi);
-                }
-                (Boundary::Resample, limited) => {
-                    let out = if limited {
-                        eq1::<true, false>(scaled, x, v, pb, gb, r1, r2, vmax, lo, hi)
-                    } else {
-                        eq1::<false, false>(scaled, x, v, pb, gb, r1, r2, vmax, lo, hi)
-                    };
-                    if out {
-                        // In coordinate order: the random stream is that of one loop.
-                        for ((xk, &l), &h) in x.iter_mut().zip(lo).zip(hi) {
-                            if *xk < l || *xk > h {
-                                *xk = l + (h - l) * rng.random::<f64>();
-                            }
-                        }
+        let columns = self.x.chunks_exact_mut(n).zip(self.v.chunks_exact_mut(n));
+        for (j, (x, v)) in columns.enumerate() {
+            let ab = if draws == n {
+                (&self.a[..], &self.b[..])
+            } else {
+                (&self.a[j * n..(j + 1) * n], &self.b[j * n..(j + 1) * n])
+            };
+            let pb = &self.pb[j * n..(j + 1) * n];
+            let c = Coordinate {
+                gb: self.gb[j],
+                vmax: self.vmax[j],
+                lo: self.lower[j],
+                hi: self.upper[j],
+            };
+            let out = match (self.config.boundary, limited) {
+                (Boundary::Clamp, false) => eq1::<false, true>(w, ab, x, v, pb, c),
+                (Boundary::Clamp, true) => eq1::<true, true>(w, ab, x, v, pb, c),
+                (Boundary::Resample, false) => eq1::<false, false>(w, ab, x, v, pb, c),
+                (Boundary::Resample, true) => eq1::<true, false>(w, ab, x, v, pb, c),
+            };
+            if out {
+                // In particle order: the random stream is that of one loop.
+                for xi in x.iter_mut() {
+                    if *xi < c.lo || *xi > c.hi {
+                        *xi = c.lo + (c.hi - c.lo) * rng.random::<f64>();
                     }
                 }
             }
-            start = end;
         }
     }
 }
 
-/// Rows of `xs` (`d` coordinates each) that cost less than their personal best replace
-/// it. Returns whether one of them is also better than `gb_cost`.
+/// `out[i] = c · unit16(bits[i])`, computed as `(c · 2^-16) · level(bits[i])`: the same
+/// bits (a multiplication by a power of two is exact), one multiplication fewer.
+#[multiversion(targets("x86_64+avx2"))]
+fn factors(c: f64, bits: &[u16], out: &mut [f64]) {
+    let scaled = c * UNIT16;
+    for (f, &r) in out.iter_mut().zip(bits) {
+        *f = scaled * level(r);
+    }
+}
+
+/// Particles whose cost is better than their personal best's take their position as
+/// personal best (`xs` and `pb` coordinate after coordinate, `costs.len()` particles).
+/// Returns whether one of them is also better than `gb_cost`.
 ///
-/// In groups of 64 rows: the comparisons first, without branches, into a bit mask (which
-/// rows improve is unpredictable, about half of RCPSO's crossover children, and
-/// mispredicted branches made a row-by-row loop 12% of an RCPSO run); then each run of
-/// consecutive improving rows is copied at once (in basic PSO most rows improve in most
-/// iterations: a few large copies instead of one per row).
+/// Branch-free: the comparisons first, into `wins` (which particles improve is
+/// unpredictable, about half of RCPSO's crossover children, and mispredicted branches
+/// cost more than the work), then a select per coordinate of the swarm.
 fn keep_better(
-    d: usize,
     xs: &[f64],
     costs: &[f64],
     pb: &mut [f64],
     pb_cost: &mut [f64],
     gb_cost: f64,
+    wins: &mut [u64],
 ) -> bool {
-    let mut improved = false;
-    let groups = costs.chunks(64).zip(pb_cost.chunks_mut(64));
-    for (group, (cs, pcs)) in groups.enumerate() {
-        let mut mask = 0u64;
-        for (i, (&c, pc)) in cs.iter().zip(pcs.iter_mut()).enumerate() {
-            // `better` with non-short-circuit operators.
-            let wins = (c < *pc) | (pc.is_nan() & !c.is_nan());
-            let beats_global = (c < gb_cost) | (gb_cost.is_nan() & !c.is_nan());
-            *pc = if wins { c } else { *pc };
-            improved |= wins & beats_global;
-            mask |= u64::from(wins) << i;
-        }
-        let base = group * 64;
-        while mask != 0 {
-            let start = mask.trailing_zeros() as usize;
-            let len = (!(mask >> start)).trailing_zeros() as usize;
-            let (a, b) = ((base + start) * d, (base + start + len) * d);
-            pb[a..b].copy_from_slice(&xs[a..b]);
-            // Adding the lowest set bit carries through (and so clears) the lowest run.
-            mask &= mask.wrapping_add(mask & mask.wrapping_neg());
+    let n = costs.len();
+    let (pb_cost, wins) = (&mut pb_cost[..n], &mut wins[..n]);
+    let (mut improved, mut any) = (false, false);
+    for i in 0..n {
+        let (c, pc) = (costs[i], pb_cost[i]);
+        // `better` with non-short-circuit operators.
+        let win = (c < pc) | (pc.is_nan() & !c.is_nan());
+        let beats_global = (c < gb_cost) | (gb_cost.is_nan() & !c.is_nan());
+        pb_cost[i] = if win { c } else { pc };
+        wins[i] = u64::from(win).wrapping_neg();
+        improved |= win & beats_global;
+        any |= win;
+    }
+    if any {
+        for (pb, xs) in pb.chunks_exact_mut(n).zip(xs.chunks_exact(n)) {
+            select(wins, xs, pb);
         }
     }
     improved
 }
 
-/// Coordinates moved together by [`ParticleSwarm`]'s Eq. 1 loop.
-const MOVE_BLOCK: usize = 32;
-
-/// Eq. 1 on a block of consecutive coordinates of the swarm (all slices the same
-/// length: positions, velocities, personal bests, global bests, r1, r2, velocity limits,
-/// lower and upper bounds) with `(ω, c1·2^-16, c2·2^-16)`, the velocity limited to
-/// `±vmax` if `LIMITED`, the position clamped to the bounds if `CLAMP`. Returns whether
-/// a position is out of bounds (always false if `CLAMP`).
-///
-/// Not inlined, and every slice its own argument: the compiler then knows that the
-/// mutable ones alias nothing and vectorizes without run-time overlap checks (which it
-/// otherwise failed, falling back to scalar code).
+/// `pb[i] = xs[i]` where `mask[i]` is all ones, unchanged where it is zero (all three
+/// the same length): a bitwise select, the shape that vectorizes.
 #[inline(never)]
-#[allow(clippy::too_many_arguments)]
+#[multiversion(targets("x86_64+avx2"))]
+fn select(mask: &[u64], xs: &[f64], pb: &mut [f64]) {
+    let n = pb.len();
+    let (mask, xs) = (&mask[..n], &xs[..n]);
+    for i in 0..n {
+        let m = mask[i];
+        pb[i] = f64::from_bits((xs[i].to_bits() & m) | (pb[i].to_bits() & !m));
+    }
+}
+
+/// What Eq. 1 needs of one coordinate besides the particles: the global best's value,
+/// the velocity limit and the bounds.
+#[derive(Clone, Copy)]
+struct Coordinate {
+    gb: f64,
+    vmax: f64,
+    lo: f64,
+    hi: f64,
+}
+
+/// Eq. 1 on one coordinate of every particle (positions `x`, velocities `v`, personal
+/// bests `pb` and the factors `(c1·r1, c2·r2)`, all the same length) with inertia `w`,
+/// the velocity limited to `±vmax` if `LIMITED`, the position clamped to the bounds if
+/// `CLAMP`. Returns whether a position is out of bounds (always false if `CLAMP`).
+///
+/// Not inlined, and every slice re-cut to one length: the compiler then knows that the
+/// mutable ones alias nothing and vectorizes without run-time overlap checks. Compiled
+/// for SSE2 and for AVX2, chosen at run time by what the processor has: the same
+/// operations in the same order, so the same bits.
+#[inline(never)]
+#[multiversion(targets("x86_64+avx2"))]
 fn eq1<const LIMITED: bool, const CLAMP: bool>(
-    (w, c1, c2): (f64, f64, f64),
+    w: f64,
+    (a, b): (&[f64], &[f64]),
     x: &mut [f64],
     v: &mut [f64],
     pb: &[f64],
-    gb: &[f64],
-    r1: &[u16],
-    r2: &[u16],
-    vmax: &[f64],
-    lo: &[f64],
-    hi: &[f64],
+    c: Coordinate,
 ) -> bool {
-    let m = x.len();
-    let (x, v) = (&mut x[..m], &mut v[..m]);
-    let (pb, gb, r1, r2) = (&pb[..m], &gb[..m], &r1[..m], &r2[..m]);
-    let (vmax, lo, hi) = (&vmax[..m], &lo[..m], &hi[..m]);
+    let n = x.len();
+    let (x, v) = (&mut x[..n], &mut v[..n]);
+    let (pb, a, b) = (&pb[..n], &a[..n], &b[..n]);
     let mut out = false;
-    for k in 0..m {
-        let xk = x[k];
-        let mut vel =
-            w * v[k] + c1 * level(r1[k]) * (pb[k] - xk) + c2 * level(r2[k]) * (gb[k] - xk);
+    for i in 0..n {
+        let xi = x[i];
+        let mut vel = w * v[i] + a[i] * (pb[i] - xi) + b[i] * (c.gb - xi);
         if LIMITED {
-            vel = clamp(vel, -vmax[k], vmax[k]);
+            vel = clamp(vel, -c.vmax, c.vmax);
         }
-        v[k] = vel;
-        let moved = xk + vel;
+        v[i] = vel;
+        let moved = xi + vel;
         if CLAMP {
-            x[k] = clamp(moved, lo[k], hi[k]);
+            x[i] = clamp(moved, c.lo, c.hi);
         } else {
-            x[k] = moved;
-            out |= (moved < lo[k]) | (moved > hi[k]);
+            x[i] = moved;
+            out |= (moved < c.lo) | (moved > c.hi);
         }
     }
     out
+}
+
+/// BLX-α on one coordinate: the personal bests `pb` with the global best's value `gb`,
+/// random bits `us`, into `child` (all the same length), put into `(lo, hi)`; `width` is
+/// `(1 + 2α)·2^-16`.
+#[inline(never)]
+#[multiversion(targets("x86_64+avx2"))]
+fn blend_column(
+    alpha: f64,
+    width: f64,
+    gb: f64,
+    (lo, hi): (f64, f64),
+    pb: &[f64],
+    us: &[u16],
+    child: &mut [f64],
+) {
+    let n = child.len();
+    let (pb, us) = (&pb[..n], &us[..n]);
+    for i in 0..n {
+        let a = pb[i];
+        // For non-NaN a, gb (positions always are) the same bits as `if a <= gb { a }
+        // else { gb }`, signed zeros included, in the operand order of one SSE2 `minpd`.
+        let min = if gb < a { gb } else { a };
+        // `gb − a` when `a ≤ gb`, else `a − gb`: the same bits as |a − gb|.
+        let spread = (a - gb).abs();
+        let y = min - alpha * spread + width * spread * level(us[i]);
+        child[i] = clamp(y, lo, hi);
+    }
 }
 
 /// `x` put into `[lo, hi]` (`lo <= hi`), by plain comparisons that compile to min/max.
@@ -607,34 +648,34 @@ impl<P: Problem + ?Sized> Solver<P> for ParticleSwarm {
             buf.clear();
             buf.resize(n, 0.0);
         }
-        self.gb.clear();
-        self.gb.resize(d, 0.0);
-        self.gb_rows.clear();
-        self.gb_rows.resize(n * d, 0.0);
-        self.gb_rows_stale = true;
-        for (rows, single) in [
-            (&mut self.vmax_rows, &self.vmax),
-            (&mut self.lower_rows, &self.lower),
-            (&mut self.upper_rows, &self.upper),
-        ] {
-            rows.clear();
-            for _ in 0..n {
-                rows.extend_from_slice(single);
-            }
+        for buf in [&mut self.gb, &mut self.point] {
+            buf.clear();
+            buf.resize(d, 0.0);
+        }
+        self.wins.clear();
+        self.wins.resize(n, 0);
+        let draws = match self.config.random_factors {
+            RandomFactors::PerParticle => n,
+            RandomFactors::PerCoordinate => n * d,
+        };
+        for buf in [&mut self.a, &mut self.b] {
+            buf.clear();
+            buf.resize(draws, 0.0);
         }
         self.r.clear();
         self.r.resize(2 * n * d, 0);
         // Random coding: uniform positions; velocities such that x + v is uniform too
-        // (SPSO 2011), within the velocity limit.
-        for (x, v) in self.x.chunks_exact_mut(d).zip(self.v.chunks_exact_mut(d)) {
+        // (SPSO 2011), within the velocity limit. Drawn particle by particle.
+        for i in 0..n {
             for j in 0..d {
                 let (lo, r) = (self.lower[j], self.range[j]);
-                x[j] = lo + r * rng.random::<f64>();
+                let x = lo + r * rng.random::<f64>();
                 let target = lo + r * rng.random::<f64>();
-                v[j] = clamp(target - x[j], -self.vmax[j], self.vmax[j]);
+                self.x[j * n + i] = x;
+                self.v[j * n + i] = clamp(target - x, -self.vmax[j], self.vmax[j]);
             }
         }
-        problem.cost_batch(&self.x, &mut self.cost);
+        problem.cost_columns(&self.x, &mut self.cost, &mut self.point);
         self.pb.copy_from_slice(&self.x);
         self.pb_cost.copy_from_slice(&self.cost);
         self.refresh_global_best();
@@ -652,15 +693,15 @@ impl<P: Problem + ?Sized> Solver<P> for ParticleSwarm {
             evaluations += self.crossover(problem, cx, rng);
         }
         self.move_particles(t, rng);
-        problem.cost_batch(&self.x, &mut self.cost);
+        problem.cost_columns(&self.x, &mut self.cost, &mut self.point);
         evaluations += self.n as u64;
         let improved = keep_better(
-            self.d,
             &self.x,
             &self.cost,
             &mut self.pb,
             &mut self.pb_cost,
             self.gb_cost,
+            &mut self.wins,
         );
         if improved {
             self.refresh_global_best();

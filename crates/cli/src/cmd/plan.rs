@@ -7,8 +7,8 @@ use clap::ValueEnum;
 use rcpso_experiments::ExperimentError;
 use rcpso_experiments::figure::MapFigure;
 use rcpso_experiments::plan::{Algorithm, CorridorChoice, PlanRecord, PlanSettings, plan};
-use rcpso_optimizer::Inertia;
 use rcpso_optimizer::inertia::{DEFAULT_W_MAX, DEFAULT_W_MIN, PAPER_W};
+use rcpso_optimizer::{Inertia, RandomFactors};
 
 use crate::{Failure, bad_input, emit};
 
@@ -42,6 +42,14 @@ enum InertiaArg {
     Exponential,
 }
 
+#[derive(Clone, Copy, ValueEnum)]
+enum FactorsArg {
+    /// One pair r1, r2 per particle and iteration (Eq. 1 as printed; the paper's).
+    PerParticle,
+    /// A pair per particle and coordinate (Kennedy and Eberhart's reading).
+    PerCoordinate,
+}
+
 /// Plan a path: Dijkstra on the network graph, then optimize the corridor.
 /// Defaults are the paper's settings.
 #[derive(clap::Args)]
@@ -72,6 +80,9 @@ pub(crate) struct Args {
     /// Inertia schedule.
     #[arg(long, value_enum, default_value = "constant")]
     inertia: InertiaArg,
+    /// How many random factors r1, r2 Eq. 1 draws.
+    #[arg(long, value_enum, default_value = "per-particle")]
+    random_factors: FactorsArg,
     /// Constant inertia weight.
     #[arg(long, default_value_t = PAPER_W)]
     w: f64,
@@ -123,6 +134,10 @@ impl Args {
                 w_min: self.w_min,
                 w_max: self.w_max,
             },
+        };
+        s.pso.random_factors = match self.random_factors {
+            FactorsArg::PerParticle => RandomFactors::PerParticle,
+            FactorsArg::PerCoordinate => RandomFactors::PerCoordinate,
         };
         s.acs.iterations = self.iterations;
         if let Some(n) = self.particles {

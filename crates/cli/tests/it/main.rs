@@ -214,6 +214,34 @@ fn plan_with_each_optimizer_reports_convergence_and_statistics() {
 }
 
 #[test]
+fn plan_random_factors_per_coordinate_differ_and_reach_439_0011() {
+    let length = |factors: &str| {
+        let o = rcpso(&[
+            "plan",
+            "maps/paper.toml",
+            "--random-factors",
+            factors,
+            "--seed",
+            "2",
+            "--json",
+        ]);
+        assert!(o.status.success(), "{factors}: {}", stderr(&o));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        (
+            v["result"]["length"].as_f64().unwrap(),
+            v["convergence"].clone(),
+        )
+    };
+    let (coordinate, coordinate_curve) = length("per-coordinate");
+    let (particle, particle_curve) = length("per-particle");
+    assert!((coordinate - 439.0011).abs() < 1e-3, "{coordinate}");
+    assert!((particle - 439.0011).abs() < 1e-3, "{particle}");
+    assert_ne!(coordinate_curve, particle_curve);
+    let o = rcpso(&["plan", "maps/paper.toml", "--random-factors", "per-link"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+}
+
+#[test]
 fn plan_is_deterministic_for_a_seed() {
     let run = || {
         let o = rcpso(&["plan", "maps/paper.toml", "--seed", "11", "--json"]);

@@ -4,7 +4,7 @@ use rayon::prelude::*;
 
 use crate::corridor::Corridor;
 use rcpso_optimizer::{
-    Acs, AcsConfig, Inertia, Outcome, ParticleSwarm, PsoConfig, Trace, acs, pso, run,
+    Acs, AcsConfig, Inertia, Outcome, ParticleSwarm, PsoConfig, RandomFactors, Trace, acs, pso, run,
 };
 
 /// Every float of an outcome and its trace, as bits.
@@ -39,6 +39,10 @@ fn algorithms() -> Vec<Algo> {
         velocity_limit: Some(0.2),
         ..short
     };
+    let per_coordinate = PsoConfig {
+        random_factors: RandomFactors::PerCoordinate,
+        ..short
+    };
     let colony = AcsConfig {
         iterations: 40,
         ..AcsConfig::default()
@@ -47,6 +51,7 @@ fn algorithms() -> Vec<Algo> {
         Algo::Pso(short),
         Algo::Pso(basic),
         Algo::Pso(linear),
+        Algo::Pso(per_coordinate),
         Algo::Acs(colony),
     ]
 }

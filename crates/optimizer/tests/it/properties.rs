@@ -65,8 +65,9 @@ proptest! {
         prop_assert!((corridor.sum_of_legs(&p) - cost).abs() <= 1e-9 * cost);
         prop_assert!(cost >= EXACT_OPTIMUM - 1e-4);
         let mut batch = [0.0; 2];
-        let two: Vec<f64> = p.iter().chain(p.iter()).copied().collect();
-        corridor.cost_batch(&two, &mut batch);
+        // The same point twice, coordinate after coordinate.
+        let two: Vec<f64> = p.iter().flat_map(|&x| [x, x]).collect();
+        corridor.cost_columns(&two, &mut batch, &mut [0.0; 9]);
         prop_assert_eq!(batch, [cost, cost]);
     }
 }

@@ -3,7 +3,7 @@
 use rayon::prelude::*;
 
 use crate::corridor::{Corridor, EXACT_OPTIMUM, GRID_OPTIMUM};
-use rcpso_optimizer::{AcsConfig, Inertia, PsoConfig, acs, pso};
+use rcpso_optimizer::{AcsConfig, Inertia, PsoConfig, RandomFactors, acs, pso};
 
 /// Seeds 0..30.
 pub const SEEDS: u64 = 30;
@@ -96,6 +96,24 @@ fn rcpso_linear_median_is_exact_optimum() {
 #[test]
 fn rcpso_exponential_median_is_exact_optimum() {
     assert_rcpso_reaches_optimum(Inertia::exponential());
+}
+
+#[test]
+fn rcpso_with_factors_per_coordinate_also_reaches_439_0011() {
+    let corridor = Corridor::paper();
+    let config = PsoConfig {
+        random_factors: RandomFactors::PerCoordinate,
+        ..PsoConfig::rcpso()
+    };
+    let s = Summary::of(pso_bests(&corridor, &config));
+    assert!((s.median - EXACT_OPTIMUM).abs() <= 0.01, "{s:?}");
+    assert!(s.min >= EXACT_OPTIMUM - 1e-4, "{s:?}");
+    let basic = PsoConfig {
+        random_factors: RandomFactors::PerCoordinate,
+        ..PsoConfig::basic()
+    };
+    let b = Summary::of(pso_bests(&corridor, &basic));
+    assert!(b.median > s.median + 1.0, "basic {b:?} vs RCPSO {s:?}");
 }
 
 #[test]
