@@ -251,6 +251,8 @@ pub struct ParticleSwarm {
     r: Vec<u16>,
     /// Scratch space of one point for [`Problem::cost_columns`].
     point: Vec<f64>,
+    /// Which coordinates Eq. 1 moved a particle out of bounds in.
+    out: Vec<bool>,
 }
 
 impl ParticleSwarm {
@@ -282,6 +284,7 @@ impl ParticleSwarm {
             b: Vec::new(),
             r: Vec::new(),
             point: Vec::new(),
+            out: Vec::new(),
         })
     }
 
@@ -371,14 +374,20 @@ impl ParticleSwarm {
         let n = self.n;
         // (1 + 2α)·spread·unit16(u), as (1 + 2α)·2^-16·spread·level(u): the same bits.
         let width = (1.0 + 2.0 * alpha) * UNIT16;
-        let columns = self
-            .child
-            .chunks_exact_mut(n)
-            .zip(self.pb.chunks_exact(n).zip(self.r.chunks_exact(n)));
-        for (j, (child, (pb, us))) in columns.enumerate() {
-            let bounds = (self.lower[j], self.upper[j]);
-            blend_column(alpha, width, self.gb[j], bounds, pb, us, child);
-        }
+        let coordinates = Coordinates {
+            gb: &self.gb,
+            vmax: &self.vmax,
+            lo: &self.lower,
+            hi: &self.upper,
+        };
+        blend(
+            alpha,
+            width,
+            coordinates,
+            &self.pb,
+            &self.r[..n * self.d],
+            &mut self.child,
+        );
     }
 
     /// Every other operator and partner, particle by particle, `u` (BLX-α) already in
@@ -442,31 +451,33 @@ impl ParticleSwarm {
         factors(self.config.c1, r1, &mut self.a);
         factors(self.config.c2, r2, &mut self.b);
         let limited = self.config.velocity_limit.is_some();
-        let columns = self.x.chunks_exact_mut(n).zip(self.v.chunks_exact_mut(n));
-        for (j, (x, v)) in columns.enumerate() {
-            let ab = if draws == n {
-                (&self.a[..], &self.b[..])
-            } else {
-                (&self.a[j * n..(j + 1) * n], &self.b[j * n..(j + 1) * n])
-            };
-            let pb = &self.pb[j * n..(j + 1) * n];
-            let c = Coordinate {
-                gb: self.gb[j],
-                vmax: self.vmax[j],
-                lo: self.lower[j],
-                hi: self.upper[j],
-            };
-            let out = match (self.config.boundary, limited) {
-                (Boundary::Clamp, false) => eq1::<false, true>(w, ab, x, v, pb, c),
-                (Boundary::Clamp, true) => eq1::<true, true>(w, ab, x, v, pb, c),
-                (Boundary::Resample, false) => eq1::<false, false>(w, ab, x, v, pb, c),
-                (Boundary::Resample, true) => eq1::<true, false>(w, ab, x, v, pb, c),
-            };
-            if out {
+        let swarm = Moving {
+            x: &mut self.x,
+            v: &mut self.v,
+            pb: &self.pb,
+            a: &self.a,
+            b: &self.b,
+        };
+        let coordinates = Coordinates {
+            gb: &self.gb,
+            vmax: &self.vmax,
+            lo: &self.lower,
+            hi: &self.upper,
+        };
+        let out = &mut self.out;
+        match (self.config.boundary, limited) {
+            (Boundary::Clamp, false) => eq1::<false, true>(w, swarm, coordinates, out),
+            (Boundary::Clamp, true) => eq1::<true, true>(w, swarm, coordinates, out),
+            (Boundary::Resample, false) => eq1::<false, false>(w, swarm, coordinates, out),
+            (Boundary::Resample, true) => eq1::<true, false>(w, swarm, coordinates, out),
+        }
+        for (j, x) in self.x.chunks_exact_mut(n).enumerate() {
+            if self.out[j] {
+                let (lo, hi) = (self.lower[j], self.upper[j]);
                 // In particle order: the random stream is that of one loop.
                 for xi in x.iter_mut() {
-                    if *xi < c.lo || *xi > c.hi {
-                        *xi = c.lo + (c.hi - c.lo) * rng.random::<f64>();
+                    if *xi < lo || *xi > hi {
+                        *xi = lo + (hi - lo) * rng.random::<f64>();
                     }
                 }
             }
@@ -513,54 +524,91 @@ fn keep_better(
         any |= win;
     }
     if any {
-        for (pb, xs) in pb.chunks_exact_mut(n).zip(xs.chunks_exact(n)) {
-            select(wins, xs, pb);
-        }
+        select(wins, xs, pb);
     }
     improved
 }
 
-/// `pb[i] = xs[i]` where `mask[i]` is all ones, unchanged where it is zero (all three
-/// the same length): a bitwise select, the shape that vectorizes.
-#[inline(never)]
+/// `pb[j·n + i] = xs[j·n + i]` for every coordinate `j` where `mask[i]` is all ones,
+/// unchanged where it is zero (`n = mask.len()`): a bitwise select, the shape that
+/// vectorizes. Compiled for SSE2 and for AVX2, chosen at run time.
 #[multiversion(targets("x86_64+avx2"))]
 fn select(mask: &[u64], xs: &[f64], pb: &mut [f64]) {
-    let n = pb.len();
-    let (mask, xs) = (&mask[..n], &xs[..n]);
-    for i in 0..n {
-        let m = mask[i];
-        pb[i] = f64::from_bits((xs[i].to_bits() & m) | (pb[i].to_bits() & !m));
+    let n = mask.len();
+    for (pb, xs) in pb.chunks_exact_mut(n).zip(xs.chunks_exact(n)) {
+        let (pb, xs) = (&mut pb[..n], &xs[..n]);
+        for i in 0..n {
+            let m = mask[i];
+            pb[i] = f64::from_bits((xs[i].to_bits() & m) | (pb[i].to_bits() & !m));
+        }
     }
 }
 
-/// What Eq. 1 needs of one coordinate besides the particles: the global best's value,
-/// the velocity limit and the bounds.
-#[derive(Clone, Copy)]
-struct Coordinate {
-    gb: f64,
-    vmax: f64,
-    lo: f64,
-    hi: f64,
+/// The particles as Eq. 1 moves them, coordinate after coordinate: positions `x` and
+/// velocities `v` (updated), personal bests `pb`, and the factors `c1·r1` in `a` and
+/// `c2·r2` in `b`, one per particle (the same for all coordinates) or one per coordinate
+/// of the swarm.
+struct Moving<'a> {
+    x: &'a mut [f64],
+    v: &'a mut [f64],
+    pb: &'a [f64],
+    a: &'a [f64],
+    b: &'a [f64],
 }
 
-/// Eq. 1 on one coordinate of every particle (positions `x`, velocities `v`, personal
-/// bests `pb` and the factors `(c1·r1, c2·r2)`, all the same length) with inertia `w`,
-/// the velocity limited to `±vmax` if `LIMITED`, the position clamped to the bounds if
-/// `CLAMP`. Returns whether a position is out of bounds (always false if `CLAMP`).
+/// One value per coordinate: the global best, the velocity limit and the bounds.
+#[derive(Clone, Copy)]
+struct Coordinates<'a> {
+    gb: &'a [f64],
+    vmax: &'a [f64],
+    lo: &'a [f64],
+    hi: &'a [f64],
+}
+
+/// Eq. 1 for every particle with inertia `w`, a coordinate of the swarm at a time, the
+/// velocity limited to `±vmax` if `LIMITED`, the position clamped to the bounds if
+/// `CLAMP`. `out[j]` tells whether a position left coordinate `j`'s bounds (always false
+/// if `CLAMP`).
 ///
-/// Not inlined, and every slice re-cut to one length: the compiler then knows that the
-/// mutable ones alias nothing and vectorizes without run-time overlap checks. Compiled
-/// for SSE2 and for AVX2, chosen at run time by what the processor has: the same
-/// operations in the same order, so the same bits.
-#[inline(never)]
+/// Compiled for SSE2 and for AVX2, chosen at run time by what the processor has: the
+/// same operations in the same order, so the same bits.
 #[multiversion(targets("x86_64+avx2"))]
 fn eq1<const LIMITED: bool, const CLAMP: bool>(
     w: f64,
-    (a, b): (&[f64], &[f64]),
+    swarm: Moving<'_>,
+    c: Coordinates<'_>,
+    out: &mut [bool],
+) {
+    let n = swarm.x.len() / out.len().max(1);
+    let per_particle = swarm.a.len() == n;
+    let columns = swarm
+        .x
+        .chunks_exact_mut(n)
+        .zip(swarm.v.chunks_exact_mut(n))
+        .zip(swarm.pb.chunks_exact(n));
+    for (j, ((x, v), pb)) in columns.enumerate() {
+        let (a, b) = if per_particle {
+            (swarm.a, swarm.b)
+        } else {
+            (&swarm.a[j * n..(j + 1) * n], &swarm.b[j * n..(j + 1) * n])
+        };
+        let bounds = (c.gb[j], c.vmax[j], c.lo[j], c.hi[j]);
+        out[j] = eq1_column::<LIMITED, CLAMP>(w, bounds, x, v, pb, (a, b));
+    }
+}
+
+/// [`eq1`] on one coordinate: `(gb, vmax, lo, hi)` of that coordinate, then the
+/// particles' positions, velocities, personal bests and factors (all the same length).
+/// Every slice is re-cut to one length: the compiler then knows that the mutable ones
+/// alias nothing and vectorizes without run-time overlap checks.
+#[inline(always)]
+fn eq1_column<const LIMITED: bool, const CLAMP: bool>(
+    w: f64,
+    (gb, vmax, lo, hi): (f64, f64, f64, f64),
     x: &mut [f64],
     v: &mut [f64],
     pb: &[f64],
-    c: Coordinate,
+    (a, b): (&[f64], &[f64]),
 ) -> bool {
     let n = x.len();
     let (x, v) = (&mut x[..n], &mut v[..n]);
@@ -568,47 +616,45 @@ fn eq1<const LIMITED: bool, const CLAMP: bool>(
     let mut out = false;
     for i in 0..n {
         let xi = x[i];
-        let mut vel = w * v[i] + a[i] * (pb[i] - xi) + b[i] * (c.gb - xi);
+        let mut vel = w * v[i] + a[i] * (pb[i] - xi) + b[i] * (gb - xi);
         if LIMITED {
-            vel = clamp(vel, -c.vmax, c.vmax);
+            vel = clamp(vel, -vmax, vmax);
         }
         v[i] = vel;
         let moved = xi + vel;
         if CLAMP {
-            x[i] = clamp(moved, c.lo, c.hi);
+            x[i] = clamp(moved, lo, hi);
         } else {
             x[i] = moved;
-            out |= (moved < c.lo) | (moved > c.hi);
+            out |= (moved < lo) | (moved > hi);
         }
     }
     out
 }
 
-/// BLX-α on one coordinate: the personal bests `pb` with the global best's value `gb`,
-/// random bits `us`, into `child` (all the same length), put into `(lo, hi)`; `width` is
-/// `(1 + 2α)·2^-16`.
-#[inline(never)]
+/// BLX-α of every personal best in `pb` with the global best, random bits `us`, into
+/// `child` (the three coordinate after coordinate), a coordinate at a time, put into the
+/// bounds; `width` is `(1 + 2α)·2^-16`. Compiled for SSE2 and for AVX2, chosen at run
+/// time.
 #[multiversion(targets("x86_64+avx2"))]
-fn blend_column(
-    alpha: f64,
-    width: f64,
-    gb: f64,
-    (lo, hi): (f64, f64),
-    pb: &[f64],
-    us: &[u16],
-    child: &mut [f64],
-) {
-    let n = child.len();
-    let (pb, us) = (&pb[..n], &us[..n]);
-    for i in 0..n {
-        let a = pb[i];
-        // For non-NaN a, gb (positions always are) the same bits as `if a <= gb { a }
-        // else { gb }`, signed zeros included, in the operand order of one SSE2 `minpd`.
-        let min = if gb < a { gb } else { a };
-        // `gb − a` when `a ≤ gb`, else `a − gb`: the same bits as |a − gb|.
-        let spread = (a - gb).abs();
-        let y = min - alpha * spread + width * spread * level(us[i]);
-        child[i] = clamp(y, lo, hi);
+fn blend(alpha: f64, width: f64, c: Coordinates<'_>, pb: &[f64], us: &[u16], child: &mut [f64]) {
+    let n = child.len() / c.gb.len().max(1);
+    let columns = child
+        .chunks_exact_mut(n)
+        .zip(pb.chunks_exact(n).zip(us.chunks_exact(n)));
+    for (j, (child, (pb, us))) in columns.enumerate() {
+        let (gb, lo, hi) = (c.gb[j], c.lo[j], c.hi[j]);
+        let (pb, us) = (&pb[..n], &us[..n]);
+        for i in 0..n {
+            let a = pb[i];
+            // For non-NaN a, gb (positions always are) the same bits as `if a <= gb { a }
+            // else { gb }`, signed zeros included, in the operand order of one SSE2 `minpd`.
+            let min = if gb < a { gb } else { a };
+            // `gb − a` when `a ≤ gb`, else `a − gb`: the same bits as |a − gb|.
+            let spread = (a - gb).abs();
+            let y = min - alpha * spread + width * spread * level(us[i]);
+            child[i] = clamp(y, lo, hi);
+        }
     }
 }
 
@@ -654,6 +700,8 @@ impl<P: Problem + ?Sized> Solver<P> for ParticleSwarm {
         }
         self.wins.clear();
         self.wins.resize(n, 0);
+        self.out.clear();
+        self.out.resize(d, false);
         let draws = match self.config.random_factors {
             RandomFactors::PerParticle => n,
             RandomFactors::PerCoordinate => n * d,
