@@ -12,7 +12,7 @@ use crate::error::{
     check_range,
 };
 use crate::executor::{Outcome, Solver, Step, run};
-use crate::observer::{Observer, mean_std};
+use crate::observer::Observer;
 use crate::problem::{LegProblem, bounds_of};
 
 /// Where the pheromone sits.
@@ -416,11 +416,7 @@ impl<P: LegProblem + ?Sized> Solver<P> for Acs {
         self.scores.resize(k, 0.0);
         self.costs.clear();
         self.costs.resize(self.config.ants, 0.0);
-        Ok(Step {
-            evaluations: 1,
-            mean: greedy,
-            std: 0.0,
-        })
+        Ok(Step { evaluations: 1 })
     }
 
     fn next_iter(&mut self, _problem: &P, _t: usize, rng: &mut ChaCha8Rng) -> Step {
@@ -451,12 +447,7 @@ impl<P: LegProblem + ?Sized> Solver<P> for Acs {
             self.tau[e] = (1.0 - alpha) * self.tau[e] + alpha * deposit;
             prev = m;
         }
-        let (mean, std) = mean_std(&self.costs);
-        Step {
-            evaluations,
-            mean,
-            std,
-        }
+        Step { evaluations }
     }
 
     fn best_cost(&self) -> f64 {
@@ -465,6 +456,10 @@ impl<P: LegProblem + ?Sized> Solver<P> for Acs {
 
     fn best_position(&self) -> &[f64] {
         Acs::best_position(self)
+    }
+
+    fn population_costs(&self) -> &[f64] {
+        &self.costs
     }
 }
 
@@ -568,9 +563,9 @@ mod tests {
         let p = Chain(vec![0.5, 0.5]);
         let mut colony = Acs::new(AcsConfig::default()).unwrap_or_else(|e| panic!("{e}"));
         let mut rng = <ChaCha8Rng as rand::SeedableRng>::seed_from_u64(0);
-        let first = colony.init(&p, &mut rng).unwrap_or_else(|e| panic!("{e}"));
+        colony.init(&p, &mut rng).unwrap_or_else(|e| panic!("{e}"));
         // Greedy: 0.5 (pull 0) then 0.5 then back to 0: legs 0.5, 0, 0.5.
-        assert!((first.mean - 1.0).abs() < 1e-12);
+        assert!((colony.best_cost() - 1.0).abs() < 1e-12);
         assert!((colony.tau0() - 1.0 / 3.0).abs() < 1e-12);
         let fixed = AcsConfig {
             tau0: Some(0.25),

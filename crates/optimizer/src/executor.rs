@@ -5,17 +5,13 @@ use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use crate::error::OptimizerError;
-use crate::observer::{Iteration, Observer, Running};
+use crate::observer::{Iteration, Observer, Running, mean_std};
 
-/// What a solver reports about its population after initialization or an iteration.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// What a solver reports after initialization or an iteration.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Step {
     /// Cost evaluations made by this step.
     pub evaluations: u64,
-    /// Mean cost of the population's current members.
-    pub mean: f64,
-    /// Population standard deviation of those costs.
-    pub std: f64,
 }
 
 /// An iterative optimizer of problems of type `P`, holding its own state and buffers.
@@ -42,6 +38,11 @@ pub trait Solver<P: ?Sized> {
 
     /// Where it was found.
     fn best_position(&self) -> &[f64];
+
+    /// The costs of the population's current members (the swarm's particles, the
+    /// colony's tours of the last iteration), which [`Iteration::mean`] and
+    /// [`Iteration::std`] summarize.
+    fn population_costs(&self) -> &[f64];
 }
 
 /// The result of a run.
@@ -74,6 +75,9 @@ pub struct Outcome {
 /// # Errors
 /// Whatever [`Solver::init`] reports; nothing fails after that.
 ///
+/// The population's mean and standard deviation are computed only for an observer that
+/// [wants them](Observer::wants_population); `()` does not.
+///
 /// # Complexity
 /// One `init` and `iterations()` calls of `next_iter`; the only allocation is the returned
 /// best position.
@@ -93,16 +97,22 @@ where
     let mut evaluations = first.evaluations;
     let mut running = Running::default();
     let iterations = solver.iterations();
+    let population = observer.wants_population();
     for t in 1..=iterations {
         let step = solver.next_iter(problem, t, &mut rng);
         evaluations += step.evaluations;
         running.push(solver.best_cost());
+        let (mean, std) = if population {
+            mean_std(solver.population_costs())
+        } else {
+            (f64::NAN, f64::NAN)
+        };
         observer.observe(&Iteration {
             iteration: t,
             best_cost: solver.best_cost(),
             best_position: solver.best_position(),
-            mean: step.mean,
-            std: step.std,
+            mean,
+            std,
             evaluations,
             e: running.mean(),
             d: running.std(),

@@ -12,9 +12,10 @@ pub struct Iteration<'a> {
     /// Where it was found.
     pub best_position: &'a [f64],
     /// Mean of the costs of the population's current members (the swarm's particles or
-    /// the colony's tours of this iteration).
+    /// the colony's tours of this iteration); NaN for an observer that does not
+    /// [want it](Observer::wants_population).
     pub mean: f64,
-    /// Population standard deviation of those costs.
+    /// Population standard deviation of those costs (NaN likewise).
     pub std: f64,
     /// Cost evaluations so far, initialization included.
     pub evaluations: u64,
@@ -32,10 +33,20 @@ pub struct Iteration<'a> {
 pub trait Observer {
     /// Called once after every iteration.
     fn observe(&mut self, iteration: &Iteration<'_>);
+
+    /// Whether to compute [`Iteration::mean`] and [`Iteration::std`] (a pass over the
+    /// population's costs every iteration). Yes unless said otherwise; `()` says no.
+    fn wants_population(&self) -> bool {
+        true
+    }
 }
 
 impl Observer for () {
     fn observe(&mut self, _: &Iteration<'_>) {}
+
+    fn wants_population(&self) -> bool {
+        false
+    }
 }
 
 impl<F: FnMut(&Iteration<'_>)> Observer for F {

@@ -10,7 +10,7 @@ use crate::error::{
 };
 use crate::executor::{Outcome, Solver, Step, run};
 use crate::inertia::Inertia;
-use crate::observer::{Observer, mean_std};
+use crate::observer::Observer;
 use crate::problem::{Problem, bounds_of};
 
 /// What happens to a coordinate that Eq. 1 moves outside its bounds.
@@ -512,7 +512,7 @@ fn keep_better(
 ) -> bool {
     let n = costs.len();
     let (pb_cost, wins) = (&mut pb_cost[..n], &mut wins[..n]);
-    let (mut improved, mut any) = (false, false);
+    let (mut improved, mut any, mut all) = (false, false, true);
     for i in 0..n {
         let (c, pc) = (costs[i], pb_cost[i]);
         // `better` with non-short-circuit operators.
@@ -522,8 +522,12 @@ fn keep_better(
         wins[i] = u64::from(win).wrapping_neg();
         improved |= win & beats_global;
         any |= win;
+        all &= win;
     }
-    if any {
+    if all {
+        // Half of a basic PSO run's iterations: a plain copy is cheaper than the select.
+        pb.copy_from_slice(xs);
+    } else if any {
         select(wins, xs, pb);
     }
     improved
@@ -727,11 +731,8 @@ impl<P: Problem + ?Sized> Solver<P> for ParticleSwarm {
         self.pb.copy_from_slice(&self.x);
         self.pb_cost.copy_from_slice(&self.cost);
         self.refresh_global_best();
-        let (mean, std) = mean_std(&self.cost);
         Ok(Step {
             evaluations: n as u64,
-            mean,
-            std,
         })
     }
 
@@ -754,12 +755,7 @@ impl<P: Problem + ?Sized> Solver<P> for ParticleSwarm {
         if improved {
             self.refresh_global_best();
         }
-        let (mean, std) = mean_std(&self.cost);
-        Step {
-            evaluations,
-            mean,
-            std,
-        }
+        Step { evaluations }
     }
 
     fn best_cost(&self) -> f64 {
@@ -768,6 +764,10 @@ impl<P: Problem + ?Sized> Solver<P> for ParticleSwarm {
 
     fn best_position(&self) -> &[f64] {
         ParticleSwarm::best_position(self)
+    }
+
+    fn population_costs(&self) -> &[f64] {
+        &self.cost
     }
 }
 

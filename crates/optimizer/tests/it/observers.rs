@@ -1,7 +1,7 @@
 //! What observers see: one entry per iteration, monotone best, the paper's E and D.
 
 use crate::corridor::Corridor;
-use rcpso_optimizer::{AcsConfig, Iteration, PsoConfig, Trace, acs, pso};
+use rcpso_optimizer::{AcsConfig, Iteration, Observer, PsoConfig, Trace, acs, pso};
 
 fn mean_std(xs: &[f64]) -> (f64, f64) {
     let n = xs.len() as f64;
@@ -78,4 +78,32 @@ fn closures_are_observers() {
     let mut observer = |it: &Iteration<'_>| seen.push((it.iteration, it.best_position.len()));
     pso(&corridor, &config, 1, &mut observer).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(seen, (1..=25).map(|t| (t, 9)).collect::<Vec<_>>());
+}
+
+/// An observer that records the iterations' means but says it does not want them.
+struct Incurious(Vec<f64>);
+
+impl Observer for Incurious {
+    fn observe(&mut self, iteration: &Iteration<'_>) {
+        self.0.push(iteration.mean);
+    }
+    fn wants_population(&self) -> bool {
+        false
+    }
+}
+
+#[test]
+fn population_statistics_are_computed_only_when_wanted_and_change_nothing_else() {
+    let corridor = Corridor::paper();
+    let config = PsoConfig::rcpso();
+    let mut trace = Trace::default();
+    let watched = pso(&corridor, &config, 5, &mut trace).unwrap_or_else(|e| panic!("{e}"));
+    let mut incurious = Incurious(Vec::new());
+    let unwatched = pso(&corridor, &config, 5, &mut incurious).unwrap_or_else(|e| panic!("{e}"));
+    let silent = pso(&corridor, &config, 5, &mut ()).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(watched, unwatched);
+    assert_eq!(watched, silent);
+    assert!(trace.mean.iter().chain(&trace.std).all(|x| x.is_finite()));
+    assert_eq!(incurious.0.len(), 200);
+    assert!(incurious.0.iter().all(|m| m.is_nan()));
 }
