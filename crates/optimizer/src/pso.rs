@@ -322,14 +322,8 @@ impl ParticleSwarm {
 
     /// Sets the global best to the best personal best (ties: lowest index).
     fn refresh_global_best(&mut self) {
-        // Selects rather than branches: which cost wins is unpredictable.
-        let (mut best, mut best_cost) = (0, self.pb_cost[0]);
-        for (i, &c) in self.pb_cost.iter().enumerate().skip(1) {
-            let wins = better(c, best_cost);
-            best = if wins { i } else { best };
-            best_cost = if wins { c } else { best_cost };
-        }
-        self.gb_cost = best_cost;
+        let best = argmin(&self.pb_cost);
+        self.gb_cost = self.pb_cost[best];
         for (g, column) in self.gb.iter_mut().zip(self.pb.chunks_exact(self.n)) {
             *g = column[best];
         }
@@ -486,13 +480,48 @@ impl ParticleSwarm {
 }
 
 /// `out[i] = c · unit16(bits[i])`, computed as `(c · 2^-16) · level(bits[i])`: the same
-/// bits (a multiplication by a power of two is exact), one multiplication fewer.
-#[multiversion(targets("x86_64+avx2"))]
+/// bits (a multiplication by a power of two is exact), one multiplication fewer. Inlined:
+/// for one factor per particle, a call costs more than the work.
+#[inline(always)]
 fn factors(c: f64, bits: &[u16], out: &mut [f64]) {
     let scaled = c * UNIT16;
     for (f, &r) in out.iter_mut().zip(bits) {
         *f = scaled * level(r);
     }
+}
+
+/// The index of the best of `costs` (not empty; NaN is worse than everything; ties: the
+/// lowest index), as a scan with [`better`] from the first would find it.
+///
+/// The smallest value first, in four interleaved lanes of `if c < m { c } else { m }`
+/// (one SSE2 `minpd`, which also skips NaN), then the first index holding it: a scan
+/// carries one chain of dependent selects through every cost. Only if nothing is below
+/// +∞ (NaN and +∞ costs) does it scan.
+fn argmin(costs: &[f64]) -> usize {
+    const LANES: usize = 4;
+    let mut lanes = [f64::INFINITY; LANES];
+    let mut chunks = costs.chunks_exact(LANES);
+    for chunk in &mut chunks {
+        for (m, &c) in lanes.iter_mut().zip(chunk) {
+            *m = if c < *m { c } else { *m };
+        }
+    }
+    let mut least = f64::INFINITY;
+    for &c in lanes.iter().chain(chunks.remainder()) {
+        least = if c < least { c } else { least };
+    }
+    if least == f64::INFINITY {
+        let mut best = 0;
+        for (i, &c) in costs.iter().enumerate() {
+            if better(c, costs[best]) {
+                best = i;
+            }
+        }
+        return best;
+    }
+    // `==` also matches -0 with +0, which `better` does not tell apart either: the first
+    // of them is what the scan keeps.
+    costs.iter().position(|&c| c == least).unwrap_or(0)
 }
 
 /// Particles whose cost is better than their personal best's take their position as
@@ -852,6 +881,40 @@ mod tests {
                     "{operator:?} {partner:?}: {start} -> {end}"
                 );
             }
+        }
+    }
+
+    #[test]
+    fn argmin_is_the_first_best_of_a_scan() {
+        let scan = |costs: &[f64]| {
+            let mut best = 0;
+            for (i, &c) in costs.iter().enumerate() {
+                if better(c, costs[best]) {
+                    best = i;
+                }
+            }
+            best
+        };
+        let (nan, inf) = (f64::NAN, f64::INFINITY);
+        let cases: [&[f64]; 11] = [
+            &[3.0],
+            &[nan],
+            &[nan, nan, nan, nan, nan, nan],
+            &[nan, inf, nan, inf, inf],
+            &[inf, nan],
+            &[nan, 2.0, nan, 1.0, 1.0, nan, 0.5],
+            &[5.0, 4.0, 3.0, 2.0, 1.0, 1.0, 1.0, 0.0, 0.0],
+            &[0.0, -0.0, 1.0, 2.0, 3.0],
+            &[-0.0, 0.0],
+            &[1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0],
+            &[9.0, 8.0, 7.0, 6.0, 5.0, 4.0, 3.0, 2.0, 1.5],
+        ];
+        for costs in cases {
+            assert_eq!(argmin(costs), scan(costs), "{costs:?}");
+        }
+        for len in 1..70 {
+            let costs: Vec<f64> = (0..len).map(|i| ((i * 37) % 13) as f64).collect();
+            assert_eq!(argmin(&costs), scan(&costs), "{costs:?}");
         }
     }
 
