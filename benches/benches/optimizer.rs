@@ -16,7 +16,7 @@ use rcpso_benches::paper_corridor;
 use rcpso_experiments::problem::CorridorProblem;
 use rcpso_geometry::Point;
 use rcpso_graph::Corridor;
-use rcpso_optimizer::{AcsConfig, Problem, PsoConfig, acs, pso};
+use rcpso_optimizer::{AcsConfig, Problem, PsoConfig, RandomFactors, acs, pso};
 
 fn pt([x, y]: [f64; 2]) -> Point {
     Point::new(x, y)
@@ -72,6 +72,22 @@ fn paper_runs(c: &mut Criterion) {
             pso(&problem, &rcpso, black_box(seed), &mut ())
         })
     });
+    // r1 and r2 per coordinate, as the Python library draws them.
+    for (name, base) in [
+        ("basic_pso_per_coordinate", basic),
+        ("rcpso_per_coordinate", rcpso),
+    ] {
+        let config = PsoConfig {
+            random_factors: RandomFactors::PerCoordinate,
+            ..base
+        };
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                seed += 1;
+                pso(&problem, &config, black_box(seed), &mut ())
+            })
+        });
+    }
     g.bench_function("basic_pso_scalar_cost", |b| {
         b.iter(|| {
             seed += 1;

@@ -34,10 +34,17 @@
 //! 200 iterations, c1 = c2 = 0.2 and ω from an [`Inertia`] schedule: constant 0.28 (ω1),
 //! linear (Eq. 10 exactly as printed, so ω *grows*) or exponential (Eq. 11). Details the
 //! paper leaves open, and what we chose:
-//! - r1 and r2 are drawn per particle and per coordinate (the usual reading, and what the
-//!   widely used Python library the speed target compares with does), each from 16 random
-//!   bits (65,536 levels). 53-bit draws would quadruple the random bytes, which would then
-//!   cost more than the evaluations; the search only sees r through c·r.
+//! - r1 and r2 are drawn once per particle and iteration and shared by all its
+//!   coordinates ([`RandomFactors::PerParticle`]): Eq. 1 as printed, where r1 and r2 are
+//!   "two random number between 0 and 1" with no coordinate index (the paper's own
+//!   MATLAB code is not published). [`RandomFactors::PerCoordinate`] draws a pair per
+//!   coordinate instead (Kennedy and Eberhart's reading, and the widely used Python
+//!   library's). On the nine-link corridor, over seeds 0..30, the two agree: RCPSO
+//!   reaches 439.0011 in 30/30 seeds either way, basic PSO's median is 470.46 per
+//!   particle and 469.07 per coordinate (the `report` test prints both). Per coordinate
+//!   costs d times the random bytes, which on this corridor are then half the run time
+//!   of basic PSO (see Speed). Either way each factor comes from 16 random bits (65,536
+//!   equally spaced levels, midpoints): the search only sees r through c·r;
 //! - initial positions are uniform in the bounds ("random coding"); initial velocities
 //!   are such that `x + v` is uniform too (SPSO 2011);
 //! - the optional velocity limit is a fraction of each coordinate's range;
@@ -53,7 +60,7 @@
 //! [`Inertia::Exponential`]): 0.9 is Shi and Eberhart's classic upper weight, the range
 //! brackets the paper's ω1 = 0.28, and on the nine-link corridor it brings every one of 30
 //! seeds to the exact optimum with both schedules (so do 0.2–0.4 and 0.1–0.5; the classic
-//! 0.4–0.9 leaves one exponential seed at 439.036).
+//! 0.4–0.9 leaves a seed or two of each schedule at 439.0355).
 //!
 //! # RCPSO
 //! Each iteration: every personal best is crossed with a partner and the child replaces
@@ -79,12 +86,12 @@
 //!   active bounds exactly (the nine-link optimum has p4 = 0, p7 = p8 = 1), which
 //!   re-sampling alone never does;
 //! - measured over seeds 0..30 on the nine-link corridor, median (max) of the best
-//!   length: arithmetic/gbest 464.98 (479.55), arithmetic/random pbest 468.27, uniform/gbest
-//!   452.02, uniform/random pbest 455.44, BLX-0.5/gbest 441.43 (453.72), BLX-0.7/gbest
-//!   439.0155 (442.38), **BLX-1/gbest 439.0011 (439.0011: every seed at the exact
-//!   optimum)**, BLX-1/random pbest 442.82, BLX-1.5 and BLX-2/gbest 439.0011 (slower in
-//!   the first 50 iterations), BLX-2/random pbest 439.13. The `report_choices` test in
-//!   `tests/it/report.rs` prints this table.
+//!   length: arithmetic/gbest 466.03 (479.20), arithmetic/random pbest 471.67,
+//!   uniform/gbest 452.30, uniform/random pbest 456.13, BLX-0.5/gbest 441.73 (453.76),
+//!   BLX-0.7/gbest 439.0218 (440.35), **BLX-1/gbest 439.0011 (439.0011: every seed at
+//!   the exact optimum)**, BLX-1/random pbest 442.42, BLX-1.5 and BLX-2/gbest 439.0011,
+//!   BLX-2/random pbest 439.09. The `report_choices` test in `tests/it/report.rs` prints
+//!   this table.
 //!
 //! [`CrossoverOperator`] and [`CrossoverPartner`] keep the alternatives selectable.
 //!

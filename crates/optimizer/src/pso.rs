@@ -919,6 +919,31 @@ mod tests {
     }
 
     #[test]
+    fn personal_bests_agree_with_their_costs_between_iterations() {
+        let p = sphere(3);
+        for config in [PsoConfig::basic(), PsoConfig::rcpso()] {
+            let mut swarm = ParticleSwarm::new(config).unwrap_or_else(|e| panic!("{e}"));
+            let mut rng = <ChaCha8Rng as rand::SeedableRng>::seed_from_u64(9);
+            Solver::<FnProblem<_>>::init(&mut swarm, &p, &mut rng)
+                .unwrap_or_else(|e| panic!("{e}"));
+            for t in 1..=30 {
+                swarm.next_iter(&p, t, &mut rng);
+                for i in 0..60 {
+                    let best: Vec<f64> = swarm
+                        .personal_bests()
+                        .iter()
+                        .skip(i)
+                        .step_by(60)
+                        .copied()
+                        .collect();
+                    assert_eq!(p.cost(&best).to_bits(), swarm.pb_cost[i].to_bits());
+                }
+                assert_eq!(p.cost(swarm.best_position()), swarm.best_cost());
+            }
+        }
+    }
+
+    #[test]
     fn clamp_and_better() {
         assert_eq!(clamp(-1.0, 0.0, 1.0), 0.0);
         assert_eq!(clamp(2.0, 0.0, 1.0), 1.0);

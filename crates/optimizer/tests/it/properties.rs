@@ -53,7 +53,18 @@ proptest! {
         let out = run(&corridor, &mut swarm, seed, &mut in_box).unwrap_or_else(|e| panic!("{e}"));
         prop_assert!(in_box.0);
         prop_assert!(swarm.positions().iter().all(|p| (0.0..=1.0).contains(p)));
-        prop_assert!(swarm.personal_bests().iter().all(|p| (0.0..=1.0).contains(p)));
+        // Personal bests in the box, none better than the global best, the best of them
+        // the global best, bit for bit.
+        let mut least = f64::INFINITY;
+        for i in 0..12 {
+            let best: Vec<f64> = swarm.personal_bests().iter().skip(i).step_by(12).copied().collect();
+            prop_assert_eq!(best.len(), 9);
+            prop_assert!(best.iter().all(|p| (0.0..=1.0).contains(p)));
+            let cost = Problem::cost(&corridor, &best);
+            prop_assert!(cost >= out.best_cost);
+            least = least.min(cost);
+        }
+        prop_assert_eq!(least.to_bits(), out.best_cost.to_bits());
         prop_assert!(out.best_cost >= EXACT_OPTIMUM - 1e-4);
         prop_assert_eq!(swarm.best_cost(), out.best_cost);
     }

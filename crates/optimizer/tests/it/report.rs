@@ -7,6 +7,7 @@ use crate::corridor::{Corridor, GRID_OPTIMUM};
 use crate::statistics::{Summary, acs_bests, pso_bests};
 use rcpso_optimizer::{
     AcsConfig, Crossover, CrossoverOperator, CrossoverPartner, Inertia, Pheromone, PsoConfig,
+    RandomFactors,
 };
 
 #[test]
@@ -32,6 +33,20 @@ fn report() {
                 s.median, s.mean, s.min, s.max
             );
         }
+    }
+    for (base, name) in [
+        (PsoConfig::rcpso(), "RCPSO"),
+        (PsoConfig::basic(), "basic PSO"),
+    ] {
+        let config = PsoConfig {
+            random_factors: RandomFactors::PerCoordinate,
+            ..base
+        };
+        let s = Summary::of(pso_bests(&corridor, &config));
+        println!(
+            "| {name}, r1 and r2 per coordinate | constant 0.28 | {:.4} | {:.4} | {:.4} | {:.4} |",
+            s.median, s.mean, s.min, s.max
+        );
     }
     for (label, config) in [
         ("ACS (points, local search)", AcsConfig::default()),
