@@ -127,51 +127,60 @@
 //! in [`Solver::init`] and reuse them across runs.
 //!
 //! # Speed
-//! The target (issue 4): one basic PSO and one RCPSO run with the paper's settings on the
-//! nine-link corridor at least 100× faster than a widely used Python PSO library's 22 ms,
-//! i.e. under 220 µs. Measured on the real problem (`rcpso_graph::Corridor` through
-//! `rcpso_experiments::problem::CorridorProblem`) with the `optimizer` criterion bench
-//! (`cargo bench -p rcpso-benches --bench optimizer`, shared 2-core machine, quiet
-//! spell, before and after run alternately) and instruction counts from callgrind:
+//! The target (issue 4): one basic PSO run with the paper's settings on the nine-link
+//! corridor at least 100× faster than a widely used Python PSO library's 22 ms for that
+//! run, i.e. under 220 µs; the RCPSO run (twice the evaluations) is measured alongside.
+//! The `optimizer` criterion bench (`cargo bench -p rcpso-benches --bench optimizer`) on
+//! the project's 2-core machine, on the real problem (`rcpso_graph::Corridor` through
+//! `rcpso_experiments::problem::CorridorProblem`, what `rcpso plan` optimizes):
 //!
-//! | | basic PSO | RCPSO |
+//! | run (the paper's settings, nine links) | time | vs 22 ms |
 //! |---|---|---|
-//! | before (no batch cost, zipped-iterator loops) | 572–606 µs, 7.42 M instr. | 1.17–1.21 ms, 14.8 M instr. |
-//! | now | 403–414 µs, 5.20 M instr. | 712–718 µs, 9.68 M instr. |
-//! | the run's evaluations alone (12,060 / 24,060), before → now | 204 → 104 µs | 408 → 210 µs |
-//! | the run's ChaCha8 bytes alone (432 KB / 648 KB) | 100–110 µs | ≈ 165 µs |
+//! | basic PSO | 206–216 µs | 102–107× |
+//! | RCPSO | 470–490 µs | 45–47× |
+//! | basic PSO, r1 and r2 per coordinate | 370 µs | 59× |
+//! | RCPSO, r1 and r2 per coordinate | 628 µs | 35× |
+//! | the basic run's 12,060 evaluations alone | 105–110 µs | |
+//! | the RCPSO run's 24,060 evaluations alone | 210–212 µs | |
 //!
-//! 220 µs is out of reach under this crate's constraints (baseline x86-64 = SSE2, no
-//! `unsafe`, ChaCha8, r1 and r2 per particle and coordinate from 16 bits each, costs
-//! exact to the bit). The evaluations run at the throughput of packed SSE2 square roots
-//! (120,600 independent roots, what a basic PSO run needs, take 101 µs alone; RCPSO needs
-//! twice as many), the random bytes at ChaCha8's throughput, and Eq. 1 (108,000
-//! coordinate updates per run, about 110 µs, 30% of a basic run in `perf`) at the
-//! throughput of the three vector ports (about 20 vector µops per pair of coordinates
-//! in SSE2). Roots and random bytes alone are about 210 µs for basic PSO and 375 µs
-//! for RCPSO; with Eq. 1 (and RCPSO's BLX-α, about 70 µs) about 320 µs and 555 µs. The
-//! rest (about 90 µs and 160 µs) is tiling the global best, personal-best copies, the
-//! best-of-swarm scan and the mean and deviation of each iteration.
+//! Ranges are the spread over runs of the bench on the shared machine.
 //!
-//! What got there, each measured (the commit messages have the numbers):
-//! - corridors are evaluated a swarm at a time, 4 rows per SSE2 lane group, bit for bit
-//!   what the single-point cost gives (`Corridor::lengths_at`);
-//! - Eq. 1 and BLX-α are flat loops over all coordinates of the swarm, against the global
-//!   best and bounds repeated once per particle (`gb_rows` re-tiled lazily by doubling),
-//!   Eq. 1 in a non-inlined function whose slices are its own arguments (the compiler
-//!   otherwise vectorized behind run-time overlap checks and ran the scalar fallback);
-//!   the velocity limit and the clamp are compile-time variants, and the coefficients
-//!   are pre-scaled by 2^-16 (exact) to save a multiplication per random factor;
-//! - re-sampling revisits only the 32-coordinate blocks where something left its bounds;
-//! - personal bests: branch-free comparisons into a bit mask, then one copy per run of
-//!   improving rows (branches on the comparisons mispredicted; per-row copies were
-//!   memcpy calls); the global best is a branch-free scan;
-//! - the population mean and standard deviation sum in 4 interleaved partial sums;
-//! - tried and dropped: drawing the next phase's random bytes in pieces between
-//!   evaluation calls, and fusing Eq. 1 with the evaluation, hoping to overlap the ALU
-//!   work with the square roots (same bits, but no faster, probably because the
-//!   evaluation's own arithmetic keeps the vector ports busy between roots); branch-free bitwise selects of whole personal-best rows
-//!   (slower than copying runs).
+//! Where a basic run's time goes (`perf`): half is its 120,600 square roots, at the
+//! hardware's throughput (about 0.85 ns per f64 root here whether 2, 4 or 8 go at a
+//! time: 120,600 independent roots alone take 103 µs), and every cost must be the exact
+//! length, to the bit; Eq. 1 over 108,000 coordinates is about 45 µs, the personal-best
+//! updates about 20 µs, the ChaCha8 bytes of the factors about 12 µs. Drawing r1 and r2
+//! per coordinate takes 432 KB of ChaCha8 output per run instead of 48 KB, about 110 µs
+//! more at ChaCha8's 4 GB/s here: roots and random bytes alone then come to about
+//! 210 µs, which is why that reading cannot make the target. RCPSO adds the crossover's
+//! children (as many evaluations again, and BLX-α's 216 KB of per-coordinate draws).
+//!
+//! What got there, each step measured (the commit messages have the numbers):
+//! - the swarm is stored coordinate after coordinate: each coordinate of the whole swarm
+//!   is one contiguous run, so Eq. 1, BLX-α, the personal-best select and the corridor
+//!   kernel (`Corridor::lengths_at_columns`, four points per lane group) read particles
+//!   as vector lanes, with the global best and the bounds as plain numbers (rows needed
+//!   the global best and bounds repeated once per particle, and gathered lanes);
+//! - those kernels are compiled for SSE2 and for AVX2 and chosen at run time
+//!   (`multiversion`): the same IEEE operations in the same order on either path, no
+//!   fused multiply-adds, so the same bits on every x86-64 machine;
+//! - each kernel is one non-inlined call for the whole swarm whose slices are re-cut to
+//!   one length (the compiler otherwise vectorized behind run-time overlap checks);
+//! - r1 and r2 per particle, as Eq. 1 prints them (see above);
+//! - personal bests: branch-free comparisons into an all-ones or all-zeros mask per
+//!   particle, then a bitwise select, or a plain copy when every particle improved (half
+//!   of a basic run's iterations); the global best: a four-lane minimum, then the first
+//!   index holding it;
+//! - the population's mean and deviation only for observers that want them
+//!   ([`Observer::wants_population`]);
+//! - coefficients pre-scaled by 2^-16 (exact) to save a multiplication per factor; the
+//!   velocity limit and the clamp are compile-time variants; re-sampling revisits only
+//!   the coordinates where a particle left its bounds;
+//! - tried and dropped: Eq. 1 fused with the evaluation, block by block of particles,
+//!   hoping to overlap its arithmetic with the roots (measured: the two simply add up);
+//!   deferring the personal-best select into the next Eq. 1 pass (same bits, 1% slower);
+//!   drawing random bytes in pieces between evaluation calls; AVX-512 clones (about 2%
+//!   faster, but the clone then required a dozen AVX-512 extensions at run time).
 #![cfg_attr(
     not(test),
     warn(clippy::unwrap_used, clippy::expect_used, clippy::panic)

@@ -24,7 +24,7 @@ pub enum Boundary {
     Resample,
 }
 
-/// How many random factors r1, r2 Eq. 1 draws, each from 16 random bits ([`unit16`]).
+/// How many random factors r1, r2 Eq. 1 draws, each from 16 random bits (65,536 levels).
 /// The paper says only "r1 and r2 are two random numbers between 0 and 1".
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
