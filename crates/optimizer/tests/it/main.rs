@@ -1,5 +1,6 @@
 //! Integration tests of rcpso-optimizer (one test binary for the crate).
 
+mod allocations;
 mod corridor;
 mod determinism;
 mod errors;
