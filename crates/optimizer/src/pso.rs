@@ -442,8 +442,8 @@ impl ParticleSwarm {
         let draws = self.a.len();
         rng.fill(&mut self.r[..2 * draws]);
         let (r1, r2) = self.r[..2 * draws].split_at(draws);
-        factors(self.config.c1, r1, &mut self.a);
-        factors(self.config.c2, r2, &mut self.b);
+        let (c1, c2) = (self.config.c1, self.config.c2);
+        factors((c1, r1, &mut self.a), (c2, r2, &mut self.b));
         let limited = self.config.velocity_limit.is_some();
         let swarm = Moving {
             x: &mut self.x,
@@ -479,14 +479,18 @@ impl ParticleSwarm {
     }
 }
 
-/// `out[i] = c · unit16(bits[i])`, computed as `(c · 2^-16) · level(bits[i])`: the same
-/// bits (a multiplication by a power of two is exact), one multiplication fewer. Inlined:
-/// for one factor per particle, a call costs more than the work.
-#[inline(always)]
-fn factors(c: f64, bits: &[u16], out: &mut [f64]) {
-    let scaled = c * UNIT16;
-    for (f, &r) in out.iter_mut().zip(bits) {
-        *f = scaled * level(r);
+/// `a[i] = c1 · unit16(r1[i])` and `b[i] = c2 · unit16(r2[i])`, computed as
+/// `(c · 2^-16) · level(bits[i])`: the same bits (a multiplication by a power of two is
+/// exact), one multiplication fewer. Both in one call, compiled for SSE2, AVX2 and
+/// AVX-512 and chosen at run time: the conversions are wider than SSE2's two lanes, and
+/// one call for both arrays costs less than the work it saves.
+#[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+avx512bw", "x86_64+avx2"))]
+fn factors((c1, r1, a): (f64, &[u16], &mut [f64]), (c2, r2, b): (f64, &[u16], &mut [f64])) {
+    for (c, bits, out) in [(c1, r1, a), (c2, r2, b)] {
+        let scaled = c * UNIT16;
+        for (f, &r) in out.iter_mut().zip(bits) {
+            *f = scaled * level(r);
+        }
     }
 }
 
@@ -539,6 +543,27 @@ fn keep_better(
     gb_cost: f64,
     wins: &mut [u64],
 ) -> bool {
+    let (improved, any, all) = compare_costs(costs, pb_cost, gb_cost, wins);
+    if all {
+        // Half of a basic PSO run's iterations: a plain copy is cheaper than the select.
+        pb.copy_from_slice(xs);
+    } else if any {
+        select(wins, xs, pb);
+    }
+    improved
+}
+
+/// [`keep_better`]'s comparisons: `pb_cost` takes the better of itself and `costs`,
+/// `wins` tells which particles won, and the result whether one of them also beats
+/// `gb_cost`, whether any won and whether all did. Compiled for SSE2, AVX2 and AVX-512,
+/// chosen at run time.
+#[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+avx512bw", "x86_64+avx2"))]
+fn compare_costs(
+    costs: &[f64],
+    pb_cost: &mut [f64],
+    gb_cost: f64,
+    wins: &mut [u64],
+) -> (bool, bool, bool) {
     let n = costs.len();
     let (pb_cost, wins) = (&mut pb_cost[..n], &mut wins[..n]);
     let (mut improved, mut any, mut all) = (false, false, true);
@@ -553,28 +578,46 @@ fn keep_better(
         any |= win;
         all &= win;
     }
-    if all {
-        // Half of a basic PSO run's iterations: a plain copy is cheaper than the select.
-        pb.copy_from_slice(xs);
-    } else if any {
-        select(wins, xs, pb);
-    }
-    improved
+    (improved, any, all)
 }
 
 /// `pb[j·n + i] = xs[j·n + i]` for every coordinate `j` where `mask[i]` is all ones,
 /// unchanged where it is zero (`n = mask.len()`): a bitwise select, the shape that
-/// vectorizes. Compiled for SSE2 and for AVX2, chosen at run time.
-#[multiversion(targets("x86_64+avx2"))]
+/// vectorizes, in blocks like [`eq1_column`]'s. Compiled for SSE2, AVX2 and AVX-512,
+/// chosen at run time.
+#[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+avx512bw", "x86_64+avx2"))]
 fn select(mask: &[u64], xs: &[f64], pb: &mut [f64]) {
     let n = mask.len();
+    let wide = n / WIDE * WIDE;
+    let narrow = wide + (n - wide) / NARROW * NARROW;
     for (pb, xs) in pb.chunks_exact_mut(n).zip(xs.chunks_exact(n)) {
         let (pb, xs) = (&mut pb[..n], &xs[..n]);
-        for i in 0..n {
+        let mut start = 0;
+        while start < wide {
+            let end = start + WIDE;
+            select_block::<WIDE>(&mask[start..end], &xs[start..end], &mut pb[start..end]);
+            start = end;
+        }
+        if start < narrow {
+            let end = start + NARROW;
+            select_block::<NARROW>(&mask[start..end], &xs[start..end], &mut pb[start..end]);
+            start = end;
+        }
+        for i in start..n {
             let m = mask[i];
             pb[i] = f64::from_bits((xs[i].to_bits() & m) | (pb[i].to_bits() & !m));
         }
     }
+}
+
+/// [`select`] on a block of `L` particles (every slice `L` long), through arrays like
+/// [`eq1_block`].
+#[inline(always)]
+fn select_block<const L: usize>(mask: &[u64], xs: &[f64], pb: &mut [f64]) {
+    let old: [u64; L] = std::array::from_fn(|i| pb[i].to_bits());
+    let new: [f64; L] =
+        std::array::from_fn(|i| f64::from_bits((xs[i].to_bits() & mask[i]) | (old[i] & !mask[i])));
+    pb[..L].copy_from_slice(&new);
 }
 
 /// The particles as Eq. 1 moves them, coordinate after coordinate: positions `x` and
@@ -603,9 +646,12 @@ struct Coordinates<'a> {
 /// `CLAMP`. `out[j]` tells whether a position left coordinate `j`'s bounds (always false
 /// if `CLAMP`).
 ///
-/// Compiled for SSE2 and for AVX2, chosen at run time by what the processor has: the
-/// same operations in the same order, so the same bits.
-#[multiversion(targets("x86_64+avx2"))]
+/// Compiled for SSE2, AVX2 and AVX-512, chosen at run time by what the processor has:
+/// the same operations in the same order, so the same bits. (`multiversion` adds Ice
+/// Lake's AVX-512 extensions, VBMI2, GFNI and the rest, to every AVX-512 target, to
+/// avoid the older processors that slow down on 512-bit instructions: those, and
+/// processors without AVX-512, take the AVX2 clone.)
+#[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+avx512bw", "x86_64+avx2"))]
 fn eq1<const LIMITED: bool, const CLAMP: bool>(
     w: f64,
     swarm: Moving<'_>,
@@ -631,21 +677,97 @@ fn eq1<const LIMITED: bool, const CLAMP: bool>(
 }
 
 /// [`eq1`] on one coordinate: `(gb, vmax, lo, hi)` of that coordinate, then the
-/// particles' positions, velocities, personal bests and factors (all the same length).
-/// Every slice is re-cut to one length: the compiler then knows that the mutable ones
-/// alias nothing and vectorizes without run-time overlap checks.
+/// particles' positions, velocities, personal bests and factors (all the same length),
+/// in blocks of [`WIDE`] particles, then at most one of [`NARROW`], then one by one.
+///
+/// Each block is a loop of fixed length over values copied into arrays, which the
+/// compiler turns into whole vector instructions of the clone's width (one AVX-512
+/// instruction per operation on a wide block, two AVX2 or four SSE2 ones). A plain loop
+/// over all `n` is vectorized at the widest width only and leaves the remainder to scalar
+/// code: 4 of the paper's 60 particles with AVX-512, which then cost a third as much as
+/// the other 56.
 #[inline(always)]
 fn eq1_column<const LIMITED: bool, const CLAMP: bool>(
     w: f64,
-    (gb, vmax, lo, hi): (f64, f64, f64, f64),
+    bounds: (f64, f64, f64, f64),
     x: &mut [f64],
     v: &mut [f64],
     pb: &[f64],
     (a, b): (&[f64], &[f64]),
 ) -> bool {
     let n = x.len();
-    let (x, v) = (&mut x[..n], &mut v[..n]);
-    let (pb, a, b) = (&pb[..n], &a[..n], &b[..n]);
+    let (v, pb, a, b) = (&mut v[..n], &pb[..n], &a[..n], &b[..n]);
+    let wide = n / WIDE * WIDE;
+    let narrow = wide + (n - wide) / NARROW * NARROW;
+    let mut out = false;
+    let mut start = 0;
+    while start < wide {
+        let end = start + WIDE;
+        let block = (&mut x[start..end], &mut v[start..end], &pb[start..end]);
+        let factors = (&a[start..end], &b[start..end]);
+        out |= eq1_block::<WIDE, LIMITED, CLAMP>(w, bounds, block, factors);
+        start = end;
+    }
+    if start < narrow {
+        let end = start + NARROW;
+        let block = (&mut x[start..end], &mut v[start..end], &pb[start..end]);
+        let factors = (&a[start..end], &b[start..end]);
+        out |= eq1_block::<NARROW, LIMITED, CLAMP>(w, bounds, block, factors);
+        start = end;
+    }
+    let block = (&mut x[start..], &mut v[start..], &pb[start..]);
+    out | eq1_tail::<LIMITED, CLAMP>(w, bounds, block, (&a[start..], &b[start..]))
+}
+
+/// Lanes of the wide blocks of the vector kernels: one AVX-512 vector of `f64`.
+const WIDE: usize = 8;
+
+/// Lanes of the narrow blocks: one AVX2 vector of `f64`.
+const NARROW: usize = 4;
+
+/// Eq. 1 on the `L` particles of a block (every slice `L` long). The inputs are copied
+/// into arrays first: the compiler then knows that nothing aliases the mutable slices
+/// and emits straight-line vector code.
+#[inline(always)]
+fn eq1_block<const L: usize, const LIMITED: bool, const CLAMP: bool>(
+    w: f64,
+    (gb, vmax, lo, hi): (f64, f64, f64, f64),
+    (x, v, pb): (&mut [f64], &mut [f64], &[f64]),
+    (a, b): (&[f64], &[f64]),
+) -> bool {
+    let xs: [f64; L] = std::array::from_fn(|i| x[i]);
+    let vs: [f64; L] = std::array::from_fn(|i| v[i]);
+    let pbs: [f64; L] = std::array::from_fn(|i| pb[i]);
+    let a_s: [f64; L] = std::array::from_fn(|i| a[i]);
+    let bs: [f64; L] = std::array::from_fn(|i| b[i]);
+    let mut vel: [f64; L] =
+        std::array::from_fn(|i| w * vs[i] + a_s[i] * (pbs[i] - xs[i]) + bs[i] * (gb - xs[i]));
+    if LIMITED {
+        vel = vel.map(|u| clamp(u, -vmax, vmax));
+    }
+    let moved: [f64; L] = std::array::from_fn(|i| xs[i] + vel[i]);
+    v[..L].copy_from_slice(&vel);
+    if CLAMP {
+        x[..L].copy_from_slice(&moved.map(|m| clamp(m, lo, hi)));
+        false
+    } else {
+        x[..L].copy_from_slice(&moved);
+        moved
+            .iter()
+            .fold(false, |out, &m| out | (m < lo) | (m > hi))
+    }
+}
+
+/// [`eq1_block`] on the last few particles (fewer than [`NARROW`]), one by one.
+#[inline(always)]
+fn eq1_tail<const LIMITED: bool, const CLAMP: bool>(
+    w: f64,
+    (gb, vmax, lo, hi): (f64, f64, f64, f64),
+    (x, v, pb): (&mut [f64], &mut [f64], &[f64]),
+    (a, b): (&[f64], &[f64]),
+) -> bool {
+    let n = x.len();
+    let (v, pb, a, b) = (&mut v[..n], &pb[..n], &a[..n], &b[..n]);
     let mut out = false;
     for i in 0..n {
         let xi = x[i];
@@ -666,29 +788,56 @@ fn eq1_column<const LIMITED: bool, const CLAMP: bool>(
 }
 
 /// BLX-α of every personal best in `pb` with the global best, random bits `us`, into
-/// `child` (the three coordinate after coordinate), a coordinate at a time, put into the
-/// bounds; `width` is `(1 + 2α)·2^-16`. Compiled for SSE2 and for AVX2, chosen at run
-/// time.
-#[multiversion(targets("x86_64+avx2"))]
+/// `child` (the three coordinate after coordinate), a coordinate at a time in blocks like
+/// [`eq1_column`]'s, put into the bounds; `width` is `(1 + 2α)·2^-16`. Compiled for SSE2,
+/// AVX2 and AVX-512, chosen at run time.
+#[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+avx512bw", "x86_64+avx2"))]
 fn blend(alpha: f64, width: f64, c: Coordinates<'_>, pb: &[f64], us: &[u16], child: &mut [f64]) {
     let n = child.len() / c.gb.len().max(1);
+    let wide = n / WIDE * WIDE;
+    let narrow = wide + (n - wide) / NARROW * NARROW;
     let columns = child
         .chunks_exact_mut(n)
         .zip(pb.chunks_exact(n).zip(us.chunks_exact(n)));
     for (j, (child, (pb, us))) in columns.enumerate() {
-        let (gb, lo, hi) = (c.gb[j], c.lo[j], c.hi[j]);
-        let (pb, us) = (&pb[..n], &us[..n]);
-        for i in 0..n {
-            let a = pb[i];
-            // For non-NaN a, gb (positions always are) the same bits as `if a <= gb { a }
-            // else { gb }`, signed zeros included, in the operand order of one SSE2 `minpd`.
-            let min = if gb < a { gb } else { a };
-            // `gb − a` when `a ≤ gb`, else `a − gb`: the same bits as |a − gb|.
-            let spread = (a - gb).abs();
-            let y = min - alpha * spread + width * spread * level(us[i]);
-            child[i] = clamp(y, lo, hi);
+        let k = (alpha, width, c.gb[j], c.lo[j], c.hi[j]);
+        let (child, pb, us) = (&mut child[..n], &pb[..n], &us[..n]);
+        let mut start = 0;
+        while start < wide {
+            let end = start + WIDE;
+            blend_block::<WIDE>(k, &pb[start..end], &us[start..end], &mut child[start..end]);
+            start = end;
+        }
+        if start < narrow {
+            let end = start + NARROW;
+            blend_block::<NARROW>(k, &pb[start..end], &us[start..end], &mut child[start..end]);
+            start = end;
+        }
+        for i in start..n {
+            blend_block::<1>(k, &pb[i..=i], &us[i..=i], &mut child[i..=i]);
         }
     }
+}
+
+/// [`blend`] on a block of `L` particles (every slice `L` long), `(α, width, gb, lo, hi)`
+/// of the coordinate, through arrays like [`eq1_block`].
+#[inline(always)]
+fn blend_block<const L: usize>(
+    (alpha, width, gb, lo, hi): (f64, f64, f64, f64, f64),
+    pb: &[f64],
+    us: &[u16],
+    child: &mut [f64],
+) {
+    let y: [f64; L] = std::array::from_fn(|i| {
+        let a = pb[i];
+        // For non-NaN a, gb (positions always are) the same bits as `if a <= gb { a }
+        // else { gb }`, signed zeros included, in the operand order of one SSE2 `minpd`.
+        let min = if gb < a { gb } else { a };
+        // `gb − a` when `a ≤ gb`, else `a − gb`: the same bits as |a − gb|.
+        let spread = (a - gb).abs();
+        clamp(min - alpha * spread + width * spread * level(us[i]), lo, hi)
+    });
+    child[..L].copy_from_slice(&y);
 }
 
 /// `x` put into `[lo, hi]` (`lo <= hi`), by plain comparisons that compile to min/max.
@@ -941,6 +1090,90 @@ mod tests {
                 assert_eq!(p.cost(swarm.best_position()), swarm.best_cost());
             }
         }
+    }
+
+    /// Eq. 1, the select and BLX-α in blocks of 8 and 4 and one by one give, for every
+    /// swarm size, what one plain loop over the particles gives, bit for bit.
+    #[test]
+    fn blocked_kernels_match_plain_loops() {
+        use rand::SeedableRng;
+        let mut rng = ChaCha8Rng::seed_from_u64(17);
+        for n in 1..=21 {
+            let mut draw = |scale: f64| -> Vec<f64> {
+                (0..n)
+                    .map(|_| scale * (rng.random::<f64>() - 0.3))
+                    .collect()
+            };
+            let (x0, v0, pb, a, b) = (draw(1.4), draw(0.5), draw(1.4), draw(0.2), draw(0.2));
+            let mask: Vec<u64> = (0..n)
+                .map(|i| if i % 3 == 0 { u64::MAX } else { 0 })
+                .collect();
+            let us: Vec<u16> = (0..n).map(|i| (i as u16).wrapping_mul(7919)).collect();
+            let bounds = (0.4, 0.05, 0.0, 1.0);
+            let (gb, vmax, lo, hi) = bounds;
+            for limited in [false, true] {
+                for clamped in [false, true] {
+                    let (mut x, mut v) = (x0.clone(), v0.clone());
+                    let out = match (limited, clamped) {
+                        (false, false) => {
+                            eq1_column::<false, false>(w(), bounds, &mut x, &mut v, &pb, (&a, &b))
+                        }
+                        (false, true) => {
+                            eq1_column::<false, true>(w(), bounds, &mut x, &mut v, &pb, (&a, &b))
+                        }
+                        (true, false) => {
+                            eq1_column::<true, false>(w(), bounds, &mut x, &mut v, &pb, (&a, &b))
+                        }
+                        (true, true) => {
+                            eq1_column::<true, true>(w(), bounds, &mut x, &mut v, &pb, (&a, &b))
+                        }
+                    };
+                    let mut expected_out = false;
+                    for i in 0..n {
+                        let mut vel = w() * v0[i] + a[i] * (pb[i] - x0[i]) + b[i] * (gb - x0[i]);
+                        if limited {
+                            vel = clamp(vel, -vmax, vmax);
+                        }
+                        let moved = x0[i] + vel;
+                        let xi = if clamped { clamp(moved, lo, hi) } else { moved };
+                        expected_out |= !clamped && (moved < lo || moved > hi);
+                        assert_eq!(v[i].to_bits(), vel.to_bits(), "n {n}, v[{i}]");
+                        assert_eq!(x[i].to_bits(), xi.to_bits(), "n {n}, x[{i}]");
+                    }
+                    assert_eq!(out, expected_out, "n {n}");
+                }
+            }
+            let mut selected = pb.clone();
+            select(&mask, &x0, &mut selected);
+            for i in 0..n {
+                let expected = if mask[i] != 0 { x0[i] } else { pb[i] };
+                assert_eq!(selected[i].to_bits(), expected.to_bits(), "n {n}");
+            }
+            let gbs = [gb];
+            let c = Coordinates {
+                gb: &gbs,
+                vmax: &[vmax],
+                lo: &[lo],
+                hi: &[hi],
+            };
+            let (alpha, width) = (1.0, 3.0 * UNIT16);
+            let mut child = vec![f64::NAN; n];
+            blend(alpha, width, c, &pb, &us, &mut child);
+            for i in 0..n {
+                let (low, high) = if pb[i] <= gb {
+                    (pb[i], gb)
+                } else {
+                    (gb, pb[i])
+                };
+                let spread = high - low;
+                let y = low - alpha * spread + 3.0 * spread * unit16(us[i]);
+                assert_eq!(child[i].to_bits(), clamp(y, lo, hi).to_bits(), "n {n}");
+            }
+        }
+    }
+
+    fn w() -> f64 {
+        0.28
     }
 
     #[test]
