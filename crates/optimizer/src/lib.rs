@@ -136,20 +136,22 @@
 //!
 //! | run (the paper's settings, nine links) | time | vs 22 ms |
 //! |---|---|---|
-//! | basic PSO | 206–216 µs | 102–107× |
-//! | RCPSO | 470–490 µs | 45–47× |
-//! | basic PSO, r1 and r2 per coordinate | 370 µs | 59× |
-//! | RCPSO, r1 and r2 per coordinate | 628 µs | 35× |
-//! | the basic run's 12,060 evaluations alone | 105–110 µs | |
-//! | the RCPSO run's 24,060 evaluations alone | 210–212 µs | |
+//! | basic PSO | 195–199 µs | 110–113× |
+//! | RCPSO | 436 µs | 50× |
+//! | basic PSO, r1 and r2 per coordinate | 341 µs | 64× |
+//! | RCPSO, r1 and r2 per coordinate | 585 µs | 38× |
+//! | the basic run's 12,060 evaluations alone | 105 µs | |
+//! | the RCPSO run's 24,060 evaluations alone | 204 µs | |
 //!
-//! Ranges are the spread over runs of the bench on the shared machine.
+//! (Criterion's interval for the mean; on the shared machine, runs of the bench an hour
+//! apart differ by up to 5%.) RCPSO cannot make 220 µs with exact lengths: its
+//! evaluations alone take 204 µs.
 //!
 //! Where a basic run's time goes (`perf`): half is its 120,600 square roots, at the
 //! hardware's throughput (about 0.85 ns per f64 root here whether 2, 4 or 8 go at a
 //! time: 120,600 independent roots alone take 103 µs), and every cost must be the exact
-//! length, to the bit; Eq. 1 over 108,000 coordinates is about 45 µs, the personal-best
-//! updates about 20 µs, the ChaCha8 bytes of the factors about 12 µs. Drawing r1 and r2
+//! length, to the bit; Eq. 1 over 108,000 coordinates is about 40 µs, the personal-best
+//! updates about 15 µs, the ChaCha8 bytes of the factors about 12 µs. Drawing r1 and r2
 //! per coordinate takes 432 KB of ChaCha8 output per run instead of 48 KB, about 110 µs
 //! more at ChaCha8's 4 GB/s here: roots and random bytes alone then come to about
 //! 210 µs, which is why that reading cannot make the target. RCPSO adds the crossover's
@@ -161,11 +163,17 @@
 //!   kernel (`Corridor::lengths_at_columns`, four points per lane group) read particles
 //!   as vector lanes, with the global best and the bounds as plain numbers (rows needed
 //!   the global best and bounds repeated once per particle, and gathered lanes);
-//! - those kernels are compiled for SSE2 and for AVX2 and chosen at run time
-//!   (`multiversion`): the same IEEE operations in the same order on either path, no
-//!   fused multiply-adds, so the same bits on every x86-64 machine;
-//! - each kernel is one non-inlined call for the whole swarm whose slices are re-cut to
-//!   one length (the compiler otherwise vectorized behind run-time overlap checks);
+//! - those kernels are compiled for SSE2, AVX2 and AVX-512 and chosen at run time
+//!   (`multiversion`, whose AVX-512 clones also require Ice Lake's extensions, to keep
+//!   older AVX-512 processors, which slow down on 512-bit code, on AVX2): the same IEEE
+//!   operations in the same order on every path, no fused multiply-adds, so the same
+//!   bits on every x86-64 machine (`cargo xtask reproduce --check` matches with each
+//!   clone forced);
+//! - each kernel is one call for the whole swarm, and works through each coordinate's
+//!   particles in fixed blocks of 8, then 4, then one by one, copied into arrays: the
+//!   compiler turns each block into whole vector instructions at every width, where a
+//!   plain loop over 60 particles vectorizes at one width and leaves the rest to scalar
+//!   code (4 of 60 with AVX-512, a third of Eq. 1's time);
 //! - r1 and r2 per particle, as Eq. 1 prints them (see above);
 //! - personal bests: branch-free comparisons into an all-ones or all-zeros mask per
 //!   particle, then a bitwise select, or a plain copy when every particle improved (half
@@ -179,8 +187,8 @@
 //! - tried and dropped: Eq. 1 fused with the evaluation, block by block of particles,
 //!   hoping to overlap its arithmetic with the roots (measured: the two simply add up);
 //!   deferring the personal-best select into the next Eq. 1 pass (same bits, 1% slower);
-//!   drawing random bytes in pieces between evaluation calls; AVX-512 clones (about 2%
-//!   faster, but the clone then required a dozen AVX-512 extensions at run time).
+//!   drawing random bytes in pieces between evaluation calls; eight points per lane
+//!   group in the corridor kernel (AVX-512 roots are no faster per root than AVX2's).
 #![cfg_attr(
     not(test),
     warn(clippy::unwrap_used, clippy::expect_used, clippy::panic)
