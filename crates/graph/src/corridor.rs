@@ -131,8 +131,8 @@ impl Corridor {
     /// [`BATCH_LANES`] at a time with the same operations in the same order as
     /// `length_at`, reading each link's entries of the group as one contiguous run, which
     /// the compiler packs into vector instructions (two square roots per instruction with
-    /// the baseline x86-64 SSE2). This is what the particle swarms call on a whole swarm,
-    /// which they store this way.
+    /// the baseline x86-64 SSE2, four with AVX2, chosen at run time). This is what the
+    /// particle swarms call on a whole swarm, which they store this way.
     ///
     /// # Errors
     /// [`CorridorError::Dimension`] if `ps.len()` is not `lengths.len() × dimension()`
@@ -283,9 +283,10 @@ mod tests {
             })
         );
         let straight = Corridor::new(pt(0.0, 0.0), pt(3.0, 4.0), vec![]);
-        let mut lengths = [0.0; 3];
+        // A group of four and one more, with no links.
+        let mut lengths = [0.0; 5];
         assert_eq!(straight.lengths_at_columns(&[], &mut lengths), Ok(()));
-        assert_eq!(lengths, [5.0; 3]);
+        assert_eq!(lengths, [5.0; 5]);
     }
 
     #[test]

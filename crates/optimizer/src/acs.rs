@@ -155,6 +155,8 @@ pub struct Acs {
     best_cost: f64,
     scores: Vec<f64>,
     costs: Vec<f64>,
+    /// The last [`Solver::init`] succeeded: `next_iter` has a colony to run.
+    ready: bool,
 }
 
 impl Acs {
@@ -180,6 +182,7 @@ impl Acs {
             best_cost: f64::NAN,
             scores: Vec::new(),
             costs: Vec::new(),
+            ready: false,
         })
     }
 
@@ -315,6 +318,7 @@ impl<P: LegProblem + ?Sized> Solver<P> for Acs {
 
     fn init(&mut self, problem: &P, rng: &mut ChaCha8Rng) -> Result<Step, OptimizerError> {
         let _ = rng; // initialization is deterministic
+        self.ready = false;
         let (d, k) = (problem.dimension(), self.config.points);
         check_elements("points × dimension", k, d)?;
         check_elements("ants × dimension", self.config.ants, d)?;
@@ -416,10 +420,15 @@ impl<P: LegProblem + ?Sized> Solver<P> for Acs {
         self.scores.resize(k, 0.0);
         self.costs.clear();
         self.costs.resize(self.config.ants, 0.0);
+        self.ready = true;
         Ok(Step { evaluations: 1 })
     }
 
     fn next_iter(&mut self, _problem: &P, _t: usize, rng: &mut ChaCha8Rng) -> Step {
+        if !self.ready {
+            // Not initialized (or the last `init` failed): no colony to run.
+            return Step { evaluations: 0 };
+        }
         let k = self.k;
         let mut evaluations = self.config.ants as u64;
         for a in 0..self.config.ants {
@@ -556,6 +565,14 @@ mod tests {
                 assert!((p.cost(&out.best_position) - out.best_cost).abs() < 1e-12);
             }
         }
+    }
+
+    #[test]
+    fn iterating_before_init_does_nothing() {
+        let p = Chain(vec![0.5, 0.5]);
+        let mut colony = Acs::new(AcsConfig::default()).unwrap_or_else(|e| panic!("{e}"));
+        let mut rng = <ChaCha8Rng as rand::SeedableRng>::seed_from_u64(0);
+        assert_eq!(colony.next_iter(&p, 1, &mut rng).evaluations, 0);
     }
 
     #[test]

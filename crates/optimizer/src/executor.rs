@@ -41,8 +41,11 @@ pub trait Solver<P: ?Sized> {
 
     /// The costs of the population's current members (the swarm's particles, the
     /// colony's tours of the last iteration), which [`Iteration::mean`] and
-    /// [`Iteration::std`] summarize.
-    fn population_costs(&self) -> &[f64];
+    /// [`Iteration::std`] summarize. The default, for solvers without a population, is
+    /// none: both are then NaN.
+    fn population_costs(&self) -> &[f64] {
+        &[]
+    }
 }
 
 /// The result of a run.

@@ -42,8 +42,8 @@
 //!   library's). On the nine-link corridor, over seeds 0..30, the two agree: RCPSO
 //!   reaches 439.0011 in 30/30 seeds either way, basic PSO's median is 470.46 per
 //!   particle and 469.07 per coordinate (the `report` test prints both). Per coordinate
-//!   costs d times the random bytes, which on this corridor are then half the run time
-//!   of basic PSO (see Speed). Either way each factor comes from 16 random bits (65,536
+//!   costs d times the random bytes, which on this corridor are then about a third of
+//!   the run time of basic PSO (see Speed). Either way each factor comes from 16 random bits (65,536
 //!   equally spaced levels, midpoints): the search only sees r through c·r;
 //! - initial positions are uniform in the bounds ("random coding"); initial velocities
 //!   are such that `x + v` is uniform too (SPSO 2011);
@@ -60,7 +60,7 @@
 //! [`Inertia::Exponential`]): 0.9 is Shi and Eberhart's classic upper weight, the range
 //! brackets the paper's ω1 = 0.28, and on the nine-link corridor it brings every one of 30
 //! seeds to the exact optimum with both schedules (so do 0.2–0.4 and 0.1–0.5; the classic
-//! 0.4–0.9 leaves a seed or two of each schedule at 439.0355).
+//! 0.4–0.9 leaves some seeds of each schedule at 439.0355).
 //!
 //! # RCPSO
 //! Each iteration: every personal best is crossed with a partner and the child replaces
@@ -163,12 +163,14 @@
 //!   kernel (`Corridor::lengths_at_columns`, four points per lane group) read particles
 //!   as vector lanes, with the global best and the bounds as plain numbers (rows needed
 //!   the global best and bounds repeated once per particle, and gathered lanes);
-//! - those kernels are compiled for SSE2, AVX2 and AVX-512 and chosen at run time
-//!   (`multiversion`, whose AVX-512 clones also require Ice Lake's extensions, to keep
-//!   older AVX-512 processors, which slow down on 512-bit code, on AVX2): the same IEEE
-//!   operations in the same order on every path, no fused multiply-adds, so the same
-//!   bits on every x86-64 machine (`cargo xtask reproduce --check` matches with each
-//!   clone forced);
+//! - those kernels are compiled for several instruction sets and chosen at run time
+//!   (`multiversion`): the swarm's for SSE2, AVX2 and AVX-512 (whose clones also
+//!   require Ice Lake's extensions, to keep older AVX-512 processors, which slow down on
+//!   512-bit code, on AVX2), the corridor's for SSE2 and AVX2. Every path does the same
+//!   IEEE operations in the same order, with no fused multiply-adds, so the same bits on
+//!   every x86-64 machine: unit tests compare the dispatched kernels with plain loops bit
+//!   for bit, and `cargo xtask reproduce --check` matched once with the clone lists
+//!   edited by hand to force the AVX2 clone, then the SSE2 one;
 //! - each kernel is one call for the whole swarm, and works through each coordinate's
 //!   particles in fixed blocks of 8, then 4, then one by one, copied into arrays: the
 //!   compiler turns each block into whole vector instructions at every width, where a

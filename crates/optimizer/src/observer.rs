@@ -35,7 +35,8 @@ pub trait Observer {
     fn observe(&mut self, iteration: &Iteration<'_>);
 
     /// Whether to compute [`Iteration::mean`] and [`Iteration::std`] (a pass over the
-    /// population's costs every iteration). Yes unless said otherwise; `()` says no.
+    /// population's costs every iteration). Yes unless said otherwise, so closures get
+    /// them; `()` says no. An observer that says no sees NaN in both.
     fn wants_population(&self) -> bool {
         true
     }
@@ -126,14 +127,14 @@ impl Running {
     }
 }
 
-/// Mean and population standard deviation of `xs` (0, 0 for an empty slice).
+/// Mean and population standard deviation of `xs` (NaN, NaN for an empty slice).
 ///
 /// Two passes (mean, then squared deviations), each summed in [`SUM_LANES`] interleaved
 /// partial sums: a single running sum is a chain of dependent additions, which made this
 /// 4–5% of a basic PSO run.
 pub(crate) fn mean_std(xs: &[f64]) -> (f64, f64) {
     if xs.is_empty() {
-        return (0.0, 0.0);
+        return (f64::NAN, f64::NAN);
     }
     let n = xs.len() as f64;
     let mean = lane_sum(xs, |x| x) / n;
@@ -178,6 +179,7 @@ mod tests {
         // Population (1/n) standard deviation, not the sample one.
         let (m, s) = mean_std(&[1.0, 3.0]);
         assert_eq!((m, s), (2.0, 1.0));
-        assert_eq!(mean_std(&[]), (0.0, 0.0));
+        let (m, s) = mean_std(&[]);
+        assert!(m.is_nan() && s.is_nan());
     }
 }

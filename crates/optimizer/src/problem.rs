@@ -27,18 +27,25 @@ pub trait Problem {
 
     /// The costs of many points stored coordinate after coordinate (column-major):
     /// coordinate `j` of point `i` is `columns[j * costs.len() + i]`, and `costs[i]`
-    /// receives the cost of point `i`. `point` (of [`Problem::dimension`] coordinates) is
-    /// scratch space for implementations that evaluate one point at a time, as the default
-    /// does, so that nothing allocates.
+    /// receives the cost of point `i`. `point` is scratch space of at least
+    /// [`Problem::dimension`] coordinates for implementations that evaluate one point at
+    /// a time, as the default does, so that nothing allocates; the swarms pass one.
     ///
     /// The swarms store their particles this way: a coordinate of the whole swarm is one
     /// contiguous run, which vector instructions process several points at a time.
+    /// If `columns` does not hold `costs.len() × dimension()` values, or `point` is too
+    /// short, no point is well formed: the default sets every cost to +∞.
     ///
     /// # Complexity
     /// The default gathers each point into `point` and makes `costs.len()` calls to
     /// [`Problem::cost`]; it allocates nothing.
     fn cost_columns(&self, columns: &[f64], costs: &mut [f64], point: &mut [f64]) {
-        let n = costs.len();
+        let (n, d) = (costs.len(), self.dimension());
+        if columns.len() != n * d || point.len() < d {
+            costs.fill(f64::INFINITY);
+            return;
+        }
+        let point = &mut point[..d];
         for (i, c) in costs.iter_mut().enumerate() {
             for (j, coordinate) in point.iter_mut().enumerate() {
                 *coordinate = columns[j * n + i];

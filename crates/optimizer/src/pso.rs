@@ -183,6 +183,12 @@ impl PsoConfig {
     }
 }
 
+/// Entry `i` of each of the `d` columns of `n` entries in `data` (nothing if `i ≥ n`).
+fn column_entries(data: &[f64], n: usize, d: usize, i: usize) -> impl Iterator<Item = f64> + '_ {
+    let count = if i < n { d } else { 0 };
+    data.iter().skip(i).step_by(n.max(1)).take(count).copied()
+}
+
 /// `a` is a better cost than `b` (NaN is worse than everything).
 #[inline]
 fn better(a: f64, b: f64) -> bool {
@@ -293,21 +299,34 @@ impl ParticleSwarm {
         &self.config
     }
 
-    /// Current positions, coordinate after coordinate (`dimension × particles`,
-    /// column-major: coordinate `j` of particle `i` at `j · particles + i`).
-    pub fn positions(&self) -> &[f64] {
+    /// Current positions of all particles, stored coordinate after coordinate:
+    /// coordinate `j` of particle `i` is at `j · particles + i` (see
+    /// [`ParticleSwarm::position`] for one particle).
+    pub fn position_columns(&self) -> &[f64] {
         &self.x
     }
 
-    /// Current personal bests, coordinate after coordinate, like
-    /// [`ParticleSwarm::positions`].
-    pub fn personal_bests(&self) -> &[f64] {
+    /// Current personal bests of all particles, stored like
+    /// [`ParticleSwarm::position_columns`].
+    pub fn personal_best_columns(&self) -> &[f64] {
         &self.pb
     }
 
-    /// The position of particle `i` (`i < particles`), coordinate by coordinate.
+    /// The costs of the personal bests, particle by particle.
+    pub fn personal_best_costs(&self) -> &[f64] {
+        &self.pb_cost
+    }
+
+    /// The position of particle `i`, coordinate by coordinate (nothing if there is no
+    /// particle `i`).
     pub fn position(&self, i: usize) -> impl Iterator<Item = f64> + '_ {
-        self.x.iter().skip(i).step_by(self.n.max(1)).copied()
+        column_entries(&self.x, self.n, self.d, i)
+    }
+
+    /// The personal best of particle `i`, coordinate by coordinate (nothing if there is
+    /// no particle `i`).
+    pub fn personal_best(&self, i: usize) -> impl Iterator<Item = f64> + '_ {
+        column_entries(&self.pb, self.n, self.d, i)
     }
 
     /// Best cost found so far (NaN before the first run).
@@ -468,7 +487,8 @@ impl ParticleSwarm {
         for (j, x) in self.x.chunks_exact_mut(n).enumerate() {
             if self.out[j] {
                 let (lo, hi) = (self.lower[j], self.upper[j]);
-                // In particle order: the random stream is that of one loop.
+                // Particle by particle within the coordinate, coordinates in order: the
+                // order of the random stream.
                 for xi in x.iter_mut() {
                     if *xi < lo || *xi > hi {
                         *xi = lo + (hi - lo) * rng.random::<f64>();
@@ -853,6 +873,9 @@ impl<P: Problem + ?Sized> Solver<P> for ParticleSwarm {
     }
 
     fn init(&mut self, problem: &P, rng: &mut ChaCha8Rng) -> Result<Step, OptimizerError> {
+        // Not initialized until this succeeds: `next_iter` does nothing meanwhile.
+        self.n = 0;
+        self.d = 0;
         let (n, d) = (self.config.particles, problem.dimension());
         check_elements("particles × dimension", n, d)?;
         bounds_of(problem, &mut self.lower, &mut self.upper)?;
@@ -915,6 +938,10 @@ impl<P: Problem + ?Sized> Solver<P> for ParticleSwarm {
     }
 
     fn next_iter(&mut self, problem: &P, t: usize, rng: &mut ChaCha8Rng) -> Step {
+        if self.n == 0 {
+            // Not initialized (or the last `init` failed): nothing to move.
+            return Step { evaluations: 0 };
+        }
         let mut evaluations = 0;
         if let Some(cx) = self.config.crossover {
             evaluations += self.crossover(problem, cx, rng);
@@ -1019,7 +1046,7 @@ mod tests {
                     assert_eq!(step.evaluations, 120);
                     assert!(
                         swarm
-                            .personal_bests()
+                            .personal_best_columns()
                             .iter()
                             .all(|x| (-3.0..=5.0).contains(x))
                     );
@@ -1078,15 +1105,14 @@ mod tests {
             for t in 1..=30 {
                 swarm.next_iter(&p, t, &mut rng);
                 for i in 0..60 {
-                    let best: Vec<f64> = swarm
-                        .personal_bests()
-                        .iter()
-                        .skip(i)
-                        .step_by(60)
-                        .copied()
-                        .collect();
-                    assert_eq!(p.cost(&best).to_bits(), swarm.pb_cost[i].to_bits());
+                    let best: Vec<f64> = swarm.personal_best(i).collect();
+                    assert_eq!(best.len(), 3);
+                    let cost = swarm.personal_best_costs()[i];
+                    assert_eq!(p.cost(&best).to_bits(), cost.to_bits());
                 }
+                assert_eq!(swarm.personal_best(60).count(), 0);
+                assert_eq!(swarm.position(60).count(), 0);
+                assert_eq!(swarm.position(59).count(), 3);
                 assert_eq!(p.cost(swarm.best_position()), swarm.best_cost());
             }
         }
@@ -1141,6 +1167,34 @@ mod tests {
                         assert_eq!(x[i].to_bits(), xi.to_bits(), "n {n}, x[{i}]");
                     }
                     assert_eq!(out, expected_out, "n {n}");
+                    // The dispatched kernel (the widest clone this processor has), one
+                    // coordinate of n particles, gives the same bits.
+                    let (mut x2, mut v2, mut out2) = (x0.clone(), v0.clone(), [false]);
+                    let swarm = Moving {
+                        x: &mut x2,
+                        v: &mut v2,
+                        pb: &pb,
+                        a: &a,
+                        b: &b,
+                    };
+                    let c = Coordinates {
+                        gb: &[gb],
+                        vmax: &[vmax],
+                        lo: &[lo],
+                        hi: &[hi],
+                    };
+                    match (limited, clamped) {
+                        (false, false) => eq1::<false, false>(w(), swarm, c, &mut out2),
+                        (false, true) => eq1::<false, true>(w(), swarm, c, &mut out2),
+                        (true, false) => eq1::<true, false>(w(), swarm, c, &mut out2),
+                        (true, true) => eq1::<true, true>(w(), swarm, c, &mut out2),
+                    }
+                    let bits = |xs: &[f64]| xs.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                    assert_eq!(
+                        (bits(&x2), bits(&v2), out2[0]),
+                        (bits(&x), bits(&v), out),
+                        "n {n}"
+                    );
                 }
             }
             let mut selected = pb.clone();
@@ -1174,6 +1228,27 @@ mod tests {
 
     fn w() -> f64 {
         0.28
+    }
+
+    #[test]
+    fn iterating_before_a_successful_init_does_nothing() {
+        let p = sphere(2);
+        let mut swarm = ParticleSwarm::new(PsoConfig::rcpso()).unwrap_or_else(|e| panic!("{e}"));
+        let mut rng = <ChaCha8Rng as rand::SeedableRng>::seed_from_u64(1);
+        assert_eq!(swarm.next_iter(&p, 1, &mut rng).evaluations, 0);
+        Solver::<FnProblem<_>>::init(&mut swarm, &p, &mut rng).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(swarm.next_iter(&p, 1, &mut rng).evaluations, 120);
+        // A failed init leaves nothing half set up.
+        // 2^20 particles of 17 coordinates are more than MAX_ELEMENTS.
+        let bad = FnProblem::new(vec![0.0; 17], vec![1.0; 17], |_: &[f64]| 0.0)
+            .unwrap_or_else(|e| panic!("{e}"));
+        let big = PsoConfig {
+            particles: crate::error::MAX_COUNT,
+            ..PsoConfig::rcpso()
+        };
+        let mut swarm = ParticleSwarm::new(big).unwrap_or_else(|e| panic!("{e}"));
+        assert!(Solver::<FnProblem<_>>::init(&mut swarm, &bad, &mut rng).is_err());
+        assert_eq!(swarm.next_iter(&bad, 1, &mut rng).evaluations, 0);
     }
 
     #[test]

@@ -4,7 +4,8 @@ use proptest::prelude::*;
 
 use crate::corridor::{Corridor, EXACT_OPTIMUM};
 use rcpso_optimizer::{
-    Boundary, Inertia, Iteration, LegProblem, Observer, ParticleSwarm, Problem, PsoConfig, run,
+    Boundary, Inertia, Iteration, LegProblem, Observer, ParticleSwarm, Problem, PsoConfig,
+    RandomFactors, run,
 };
 
 /// Checks every best position seen is inside the box.
@@ -36,15 +37,23 @@ proptest! {
         c1 in 0.0..2.5f64,
         c2 in 0.0..2.5f64,
         limit in proptest::option::of(0.01..1.0f64),
+        particles in 1..14usize,
+        per_coordinate in any::<bool>(),
     ) {
         let corridor = Corridor::paper();
+        let random_factors = if per_coordinate {
+            RandomFactors::PerCoordinate
+        } else {
+            RandomFactors::PerParticle
+        };
         let config = PsoConfig {
-            particles: 12,
+            particles,
             iterations: 15,
             c1,
             c2,
             inertia,
             velocity_limit: limit,
+            random_factors,
             ..if resample { PsoConfig::rcpso() } else { PsoConfig::basic() }
         };
         prop_assert_eq!(config.boundary == Boundary::Resample, resample);
@@ -52,12 +61,12 @@ proptest! {
         let mut in_box = InBox(true);
         let out = run(&corridor, &mut swarm, seed, &mut in_box).unwrap_or_else(|e| panic!("{e}"));
         prop_assert!(in_box.0);
-        prop_assert!(swarm.positions().iter().all(|p| (0.0..=1.0).contains(p)));
+        prop_assert!(swarm.position_columns().iter().all(|p| (0.0..=1.0).contains(p)));
         // Personal bests in the box, none better than the global best, the best of them
         // the global best, bit for bit.
         let mut least = f64::INFINITY;
-        for i in 0..12 {
-            let best: Vec<f64> = swarm.personal_bests().iter().skip(i).step_by(12).copied().collect();
+        for i in 0..particles {
+            let best: Vec<f64> = swarm.personal_best(i).collect();
             prop_assert_eq!(best.len(), 9);
             prop_assert!(best.iter().all(|p| (0.0..=1.0).contains(p)));
             let cost = Problem::cost(&corridor, &best);
