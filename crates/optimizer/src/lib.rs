@@ -136,15 +136,15 @@
 //!
 //! | run (the paper's settings, nine links) | time | vs 22 ms |
 //! |---|---|---|
-//! | basic PSO | 195–199 µs | 110–113× |
-//! | RCPSO | 436 µs | 50× |
+//! | basic PSO | 197–207 µs | 106–112× |
+//! | RCPSO | 436–441 µs | 50× |
 //! | basic PSO, r1 and r2 per coordinate | 341 µs | 64× |
 //! | RCPSO, r1 and r2 per coordinate | 585 µs | 38× |
 //! | the basic run's 12,060 evaluations alone | 105 µs | |
 //! | the RCPSO run's 24,060 evaluations alone | 204 µs | |
 //!
-//! (Criterion's interval for the mean; on the shared machine, runs of the bench an hour
-//! apart differ by up to 5%.) RCPSO cannot make 220 µs with exact lengths: its
+//! (Criterion's estimate of the mean; on the shared machine, runs of the bench an hour
+//! apart differ by up to 5%: the ranges are over such runs.) RCPSO cannot make 220 µs with exact lengths: its
 //! evaluations alone take 204 µs.
 //!
 //! Where a basic run's time goes (`perf`): half is its 120,600 square roots, at the
