@@ -366,10 +366,21 @@ impl ParticleSwarm {
         } else {
             self.cross_particle_by_particle(cx, rng);
         }
-        problem.cost_columns(&self.child, &mut self.child_cost, &mut self.point);
+        self.evaluate_and_keep(problem, Batch::Children);
+        n as u64
+    }
+
+    /// Evaluates the crossover's children or the moved particles; those better than
+    /// their personal best replace it, and the global best follows.
+    fn evaluate_and_keep<P: Problem + ?Sized>(&mut self, problem: &P, batch: Batch) {
+        let (points, costs) = match batch {
+            Batch::Children => (&self.child, &mut self.child_cost),
+            Batch::Positions => (&self.x, &mut self.cost),
+        };
+        problem.cost_columns(points, costs, &mut self.point);
         let improved = keep_better(
-            &self.child,
-            &self.child_cost,
+            points,
+            costs,
             &mut self.pb,
             &mut self.pb_cost,
             self.gb_cost,
@@ -378,7 +389,6 @@ impl ParticleSwarm {
         if improved {
             self.refresh_global_best();
         }
-        n as u64
     }
 
     /// BLX-α of every personal best with the global best (the default crossover), a
@@ -546,6 +556,15 @@ fn argmin(costs: &[f64]) -> usize {
     // `==` also matches -0 with +0, which `better` does not tell apart either: the first
     // of them is what the scan keeps.
     costs.iter().position(|&c| c == least).unwrap_or(0)
+}
+
+/// Which points [`ParticleSwarm::evaluate_and_keep`] evaluates.
+#[derive(Clone, Copy)]
+enum Batch {
+    /// The crossover's children.
+    Children,
+    /// The particles' positions.
+    Positions,
 }
 
 /// Particles whose cost is better than their personal best's take their position as
@@ -947,19 +966,8 @@ impl<P: Problem + ?Sized> Solver<P> for ParticleSwarm {
             evaluations += self.crossover(problem, cx, rng);
         }
         self.move_particles(t, rng);
-        problem.cost_columns(&self.x, &mut self.cost, &mut self.point);
+        self.evaluate_and_keep(problem, Batch::Positions);
         evaluations += self.n as u64;
-        let improved = keep_better(
-            &self.x,
-            &self.cost,
-            &mut self.pb,
-            &mut self.pb_cost,
-            self.gb_cost,
-            &mut self.wins,
-        );
-        if improved {
-            self.refresh_global_best();
-        }
         Step { evaluations }
     }
 
