@@ -184,6 +184,12 @@ pub struct PlanRecord {
     pub optimizer: Algorithm,
     /// The seed (unused by the exact optimizer).
     pub seed: u64,
+    /// The swarm's complete settings, for RCPSO and basic PSO.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pso: Option<PsoConfig>,
+    /// The colony's complete settings, for ACS.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub acs: Option<AcsConfig>,
     /// The exact optimum of the corridor optimized, the yardstick for `result`.
     pub corridor_optimum: f64,
     /// The optimizer's path.
@@ -225,6 +231,9 @@ pub fn plan(
         corridor: settings.corridor,
         optimizer: settings.algorithm,
         seed: settings.seed,
+        pso: matches!(settings.algorithm, Algorithm::Rcpso | Algorithm::Pso)
+            .then(|| settings.swarm()),
+        acs: (settings.algorithm == Algorithm::Acs).then_some(settings.acs),
         corridor_optimum: optimum.length,
         result,
         convergence,

@@ -227,6 +227,10 @@ fn plan_random_factors_per_coordinate_differ_and_reach_439_0011() {
         ]);
         assert!(o.status.success(), "{factors}: {}", stderr(&o));
         let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        // The record says which reading ran, with the rest of the swarm's settings.
+        assert_eq!(v["pso"]["random_factors"], factors.replace('-', "_"));
+        assert_eq!(v["pso"]["particles"], 60);
+        assert!(v.get("acs").is_none());
         (
             v["result"]["length"].as_f64().unwrap(),
             v["convergence"].clone(),
