@@ -511,9 +511,9 @@ impl ParticleSwarm {
 
 /// `a[i] = c1 · unit16(r1[i])` and `b[i] = c2 · unit16(r2[i])`, computed as
 /// `(c · 2^-16) · level(bits[i])`: the same bits (a multiplication by a power of two is
-/// exact), one multiplication fewer. Both in one call, compiled for SSE2, AVX2 and
-/// AVX-512 and chosen at run time: the conversions are wider than SSE2's two lanes, and
-/// one call for both arrays costs less than the work it saves.
+/// exact), one multiplication fewer. Both arrays in one call (for one factor per
+/// particle, a call per array costs about as much as the work), compiled for SSE2, AVX2
+/// and AVX-512 and chosen at run time.
 #[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+avx512bw", "x86_64+avx2"))]
 fn factors((c1, r1, a): (f64, &[u16], &mut [f64]), (c2, r2, b): (f64, &[u16], &mut [f64])) {
     for (c, bits, out) in [(c1, r1, a), (c2, r2, b)] {
@@ -643,8 +643,7 @@ fn select(mask: &[u64], xs: &[f64], pb: &mut [f64]) {
             start = end;
         }
         for i in start..n {
-            let m = mask[i];
-            pb[i] = f64::from_bits((xs[i].to_bits() & m) | (pb[i].to_bits() & !m));
+            select_block::<1>(&mask[i..=i], &xs[i..=i], &mut pb[i..=i]);
         }
     }
 }
@@ -754,8 +753,11 @@ fn eq1_column<const LIMITED: bool, const CLAMP: bool>(
         out |= eq1_block::<NARROW, LIMITED, CLAMP>(w, bounds, block, factors);
         start = end;
     }
-    let block = (&mut x[start..], &mut v[start..], &pb[start..]);
-    out | eq1_tail::<LIMITED, CLAMP>(w, bounds, block, (&a[start..], &b[start..]))
+    for i in start..n {
+        let block = (&mut x[i..=i], &mut v[i..=i], &pb[i..=i]);
+        out |= eq1_block::<1, LIMITED, CLAMP>(w, bounds, block, (&a[i..=i], &b[i..=i]));
+    }
+    out
 }
 
 /// Lanes of the wide blocks of the vector kernels: one AVX-512 vector of `f64`.
@@ -795,35 +797,6 @@ fn eq1_block<const L: usize, const LIMITED: bool, const CLAMP: bool>(
             .iter()
             .fold(false, |out, &m| out | (m < lo) | (m > hi))
     }
-}
-
-/// [`eq1_block`] on the last few particles (fewer than [`NARROW`]), one by one.
-#[inline(always)]
-fn eq1_tail<const LIMITED: bool, const CLAMP: bool>(
-    w: f64,
-    (gb, vmax, lo, hi): (f64, f64, f64, f64),
-    (x, v, pb): (&mut [f64], &mut [f64], &[f64]),
-    (a, b): (&[f64], &[f64]),
-) -> bool {
-    let n = x.len();
-    let (v, pb, a, b) = (&mut v[..n], &pb[..n], &a[..n], &b[..n]);
-    let mut out = false;
-    for i in 0..n {
-        let xi = x[i];
-        let mut vel = w * v[i] + a[i] * (pb[i] - xi) + b[i] * (gb - xi);
-        if LIMITED {
-            vel = clamp(vel, -vmax, vmax);
-        }
-        v[i] = vel;
-        let moved = xi + vel;
-        if CLAMP {
-            x[i] = clamp(moved, lo, hi);
-        } else {
-            x[i] = moved;
-            out |= (moved < lo) | (moved > hi);
-        }
-    }
-    out
 }
 
 /// BLX-α of every personal best in `pb` with the global best, random bits `us`, into
