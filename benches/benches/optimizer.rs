@@ -4,7 +4,7 @@
 //!
 //! The corridor is the real one: the Dijkstra corridor of `maps/paper.toml` (the reference
 //! doc's nine links, S = (15, 335) to T = (315, 35)), made into an optimizer problem by
-//! `rcpso_experiments::problem::CorridorProblem`, exactly what `rcpso plan` optimizes.
+//! `rcpso_plan::CorridorProblem`, exactly what `rcpso plan` optimizes.
 
 // criterion_group! defines an undocumented public function.
 #![allow(missing_docs)]
@@ -13,10 +13,10 @@ use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use rcpso_benches::paper_corridor;
-use rcpso_experiments::problem::CorridorProblem;
 use rcpso_geometry::Point;
 use rcpso_graph::Corridor;
 use rcpso_optimizer::{AcsConfig, Problem, PsoConfig, RandomFactors, acs, pso};
+use rcpso_plan::CorridorProblem;
 
 fn pt([x, y]: [f64; 2]) -> Point {
     Point::new(x, y)

@@ -8,7 +8,7 @@
 //!   random-corridor study (RCPSO against the exact optimum on the Dijkstra corridors
 //!   of 60 random maps) into `random-corridors.csv` and a section of `REPORT.md`.
 //!
-//! The experiments themselves live in `rcpso-experiments`; this binary only reads the
+//! The experiments themselves live in `rcpso-paper`; this binary only reads the
 //! map, drives the progress bar and writes or compares the files.
 #![allow(clippy::print_stdout, clippy::print_stderr)]
 
@@ -19,10 +19,10 @@ use std::time::{Duration, Instant};
 use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
-use rcpso_experiments::report::{OutputFile, RunInfo, compare};
-use rcpso_experiments::reproduce::{ReproduceConfig, reproduce};
-use rcpso_experiments::scenario::{Execution, Setup};
-use rcpso_geometry::{Map, MapOptions};
+use rcpso_paper::report::{OutputFile, RunInfo, compare};
+use rcpso_paper::reproduce::{ReproduceConfig, reproduce};
+use rcpso_paper::scenario::{Execution, Setup};
+use rcpso_plan::geometry::{Map, MapOptions};
 
 /// rcpso project tasks.
 #[derive(Parser)]
@@ -88,7 +88,7 @@ fn reproduce_task(args: &ReproduceArgs) -> Result<ExitCode> {
         .with_context(|| format!("cannot read the paper's map {}", map_path.display()))?;
     let loaded = Map::from_toml_str(&text, MAP, &MapOptions::default())
         .with_context(|| format!("cannot load {MAP}"))?;
-    let decomposition = rcpso_geometry::maklink::maklink(&loaded.map)
+    let decomposition = rcpso_plan::geometry::maklink::maklink(&loaded.map)
         .with_context(|| format!("cannot decompose {MAP}"))?;
     let setup = Setup::new(loaded.map, decomposition).context("cannot plan on the paper's map")?;
 

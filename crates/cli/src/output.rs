@@ -1,6 +1,6 @@
 //! JSON shapes of the command line's output.
 
-use rcpso_geometry::{Decomposition, LinkKind, Point};
+use rcpso_plan::geometry::{Decomposition, LinkKind, Point};
 use serde::Serialize;
 
 /// `[x, y]`.

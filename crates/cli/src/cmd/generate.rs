@@ -1,6 +1,6 @@
 //! `rcpso generate --obstacles N --seed S [--size W] [--concave-share F]`.
 
-use rcpso_geometry::generate::{GenerateOptions, generate_toml};
+use rcpso_plan::geometry::generate::{GenerateOptions, generate_toml};
 
 use crate::{Failure, bad_input, emit};
 

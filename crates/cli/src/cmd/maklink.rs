@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use rcpso_experiments::figure::MapFigure;
+use rcpso_plan::MapFigure;
 
 use std::fmt::Write as _;
 
@@ -45,9 +45,9 @@ pub(crate) fn run(args: Args) -> Result<(), Failure> {
             "{}: {} free links ({} pinned, {} obstacle, {} wall), {} cells",
             args.map.display(),
             d.links.len(),
-            count(&d, rcpso_geometry::LinkKind::Pinned),
-            count(&d, rcpso_geometry::LinkKind::Obstacle),
-            count(&d, rcpso_geometry::LinkKind::Wall),
+            count(&d, rcpso_plan::geometry::LinkKind::Pinned),
+            count(&d, rcpso_plan::geometry::LinkKind::Obstacle),
+            count(&d, rcpso_plan::geometry::LinkKind::Wall),
             d.cells.len()
         )?;
         for (i, l) in d.links.iter().enumerate() {
@@ -66,14 +66,14 @@ pub(crate) fn run(args: Args) -> Result<(), Failure> {
     emit(&out)
 }
 
-fn count(d: &rcpso_geometry::Decomposition, kind: rcpso_geometry::LinkKind) -> usize {
+fn count(d: &rcpso_plan::geometry::Decomposition, kind: rcpso_plan::geometry::LinkKind) -> usize {
     d.links.iter().filter(|l| l.kind == kind).count()
 }
 
-pub(crate) fn kind_name(kind: rcpso_geometry::LinkKind) -> &'static str {
+pub(crate) fn kind_name(kind: rcpso_plan::geometry::LinkKind) -> &'static str {
     match kind {
-        rcpso_geometry::LinkKind::Obstacle => "obstacle",
-        rcpso_geometry::LinkKind::Wall => "wall",
-        rcpso_geometry::LinkKind::Pinned => "pinned",
+        rcpso_plan::geometry::LinkKind::Obstacle => "obstacle",
+        rcpso_plan::geometry::LinkKind::Wall => "wall",
+        rcpso_plan::geometry::LinkKind::Pinned => "pinned",
     }
 }

@@ -8,8 +8,8 @@ pub(crate) mod plan;
 use std::path::Path;
 
 use anyhow::Context as _;
-use rcpso_geometry::map::{LoadedMap, MapOptions};
-use rcpso_geometry::{Decomposition, Map};
+use rcpso_plan::geometry::map::{LoadedMap, MapOptions};
+use rcpso_plan::geometry::{Decomposition, Map};
 
 use crate::{Failure, bad_input};
 
@@ -30,8 +30,8 @@ pub(crate) fn load_map(path: &Path) -> Result<Map, Failure> {
 /// The MAKLINK decomposition. An invalid pinned link is the map's fault; a vertex the
 /// rule cannot resolve is ours.
 pub(crate) fn decompose(map: &Map, path: &Path) -> Result<Decomposition, Failure> {
-    use rcpso_geometry::maklink::MaklinkError;
-    rcpso_geometry::maklink::maklink(map).map_err(|e| {
+    use rcpso_plan::geometry::maklink::MaklinkError;
+    rcpso_plan::geometry::maklink::maklink(map).map_err(|e| {
         let input_fault = matches!(e, MaklinkError::Pinned(_));
         let e = anyhow::Error::new(e).context(format!(
             "{}: cannot decompose the free space",

@@ -4,11 +4,11 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use clap::ValueEnum;
-use rcpso_experiments::ExperimentError;
-use rcpso_experiments::figure::MapFigure;
-use rcpso_experiments::plan::{Algorithm, CorridorChoice, PlanRecord, PlanSettings, plan};
-use rcpso_optimizer::inertia::{DEFAULT_W_MAX, DEFAULT_W_MIN, PAPER_W};
-use rcpso_optimizer::{Inertia, RandomFactors};
+use rcpso_plan::MapFigure;
+use rcpso_plan::PlanningError;
+use rcpso_plan::optimizer::inertia::{DEFAULT_W_MAX, DEFAULT_W_MIN, PAPER_W};
+use rcpso_plan::optimizer::{Inertia, RandomFactors};
+use rcpso_plan::{Algorithm, CorridorChoice, PlanRecord, PlanSettings, plan};
 
 use crate::{Failure, bad_input, emit};
 
@@ -153,7 +153,9 @@ pub(crate) fn run(args: Args) -> Result<(), Failure> {
     let d = super::decompose(&map, &args.map)?;
     let record = plan(&map, &d, &args.settings()).map_err(|e| match e {
         // Bad settings and unreachable goals are the input's fault.
-        ExperimentError::Plan(_) | ExperimentError::Optimizer(_) => bad_input(e),
+        PlanningError::Plan(_) | PlanningError::Optimizer(_) | PlanningError::Map(_) => {
+            bad_input(e)
+        }
         _ => Failure::Internal(e.into()),
     })?;
     if let Some(svg) = &args.svg {
@@ -168,7 +170,11 @@ pub(crate) fn run(args: Args) -> Result<(), Failure> {
     }
 }
 
-fn figure(map: &rcpso_geometry::Map, d: &rcpso_geometry::Decomposition, r: &PlanRecord) -> String {
+fn figure(
+    map: &rcpso_plan::geometry::Map,
+    d: &rcpso_plan::geometry::Decomposition,
+    r: &PlanRecord,
+) -> String {
     let name = map.name.as_deref().unwrap_or("map");
     let mut f = MapFigure::new(d, map.start, map.goal)
         .title(format!(

@@ -9,7 +9,7 @@ use rcpso_optimizer::{PsoConfig, pso};
 use serde::{Deserialize, Serialize};
 
 use crate::error::ExperimentError;
-use crate::problem::CorridorProblem;
+use rcpso_plan::CorridorProblem;
 
 /// One random map's Dijkstra corridor, optimized by RCPSO and exactly.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]

@@ -3,17 +3,15 @@
 use std::path::{Path, PathBuf};
 use std::sync::LazyLock;
 
-use rcpso_experiments::plan::{CorridorChoice, PlanSettings};
-use rcpso_experiments::record::{Curves, ScenarioRecord};
-use rcpso_experiments::report::{
-    OutputFile, RunInfo, STUDY_CSV, STUDY_HEADING, UNCHECKED, compare,
-};
-use rcpso_experiments::reproduce::{
+use rcpso_geometry::{Map, MapOptions};
+use rcpso_paper::record::{Curves, ScenarioRecord};
+use rcpso_paper::report::{OutputFile, RunInfo, STUDY_CSV, STUDY_HEADING, UNCHECKED, compare};
+use rcpso_paper::reproduce::{
     Counter, ReproduceConfig, ReproduceError, Reproduction, TABLE_I, TABLE_II, ids, reproduce,
 };
-use rcpso_experiments::scenario::{Execution, Setup, run_scenario};
-use rcpso_experiments::study::{STUDY_TOLERANCE, Study, StudyOptions};
-use rcpso_geometry::{Map, MapOptions};
+use rcpso_paper::scenario::{Execution, Setup, run_scenario};
+use rcpso_paper::study::{STUDY_TOLERANCE, Study, StudyOptions};
+use rcpso_plan::{CorridorChoice, PlanSettings};
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")

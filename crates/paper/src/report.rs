@@ -11,13 +11,13 @@ use rcpso_optimizer::{
 use serde::Serialize;
 
 use crate::chart::{Band, Dots, LegendAt, Line, Panel, Rgb, chart_svg};
-use crate::figure::MapFigure;
 use crate::record::{Curves, OPTIMUM_TOLERANCE, ScenarioRecord};
 use crate::reproduce::{
     GridOptimum, PublishedRow, ReproduceConfig, ReproduceError, Reproduction, ScenarioResult,
     TABLE_I, TABLE_II, ids, published_stable,
 };
 use crate::study::{CorridorTrial, SizeClass, Study};
+use rcpso_plan::MapFigure;
 
 /// Lines carrying this marker (run time, machine) are left out by [`compare`].
 pub const UNCHECKED: &str = "<!-- unchecked -->";

@@ -11,7 +11,7 @@ use rcpso_graph::{
 use serde::{Deserialize, Serialize};
 
 use crate::error::ExperimentError;
-use crate::plan::{Algorithm, CorridorChoice, PlanSettings, optimize};
+use rcpso_plan::{Algorithm, CorridorChoice, PlanSettings, optimize};
 
 /// A decomposed map with everything the scenarios share: the network graph's Dijkstra
 /// path and corridor, the global shortest path and its corridor, and the exact optimum

@@ -3,8 +3,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::plan::{Algorithm, CorridorChoice, PlanSettings};
 use crate::scenario::{Run, Scenario};
+use rcpso_plan::{Algorithm, CorridorChoice, PlanSettings};
 
 /// A run counts as *at the optimum* when its length is within this relative tolerance
 /// of the corridor's exact optimum: 0.01 %.

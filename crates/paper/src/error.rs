@@ -1,8 +1,12 @@
-//! Errors of the experiments crate.
+//! Errors of the paper's experiments.
 
 /// Why a planning run or an experiment failed.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum ExperimentError {
+    /// A planning run failed.
+    #[error(transparent)]
+    Planning(#[from] rcpso_plan::PlanningError),
     /// No path, or start or goal not free.
     #[error(transparent)]
     Plan(#[from] rcpso_graph::PlanError),

@@ -13,80 +13,16 @@ use serde::{Deserialize, Serialize};
 
 use crate::chart::ChartError;
 use crate::error::ExperimentError;
-use crate::plan::{Algorithm, CorridorChoice, PlanSettings};
 use crate::record::{Curves, ScenarioRecord};
 use crate::scenario::{Execution, Run, Scenario, Setup, run_scenario};
 use crate::study::{Study, StudyOptions};
+use rcpso_plan::{Algorithm, CorridorChoice, PlanSettings};
 
-/// A row of the paper's Table I or II: the printed length and p vector.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PublishedRow {
-    /// The row's name as the paper prints it.
-    pub name: &'static str,
-    /// The printed length (m).
-    pub length: f64,
-    /// The printed p vector (3 decimals).
-    pub p: [f64; 9],
-}
-
-/// Table I: RCPSO under ω1 (constant 0.28), ω2 (linear, Eq. 10), ω3 (exponential, Eq. 11).
-pub const TABLE_I: [PublishedRow; 3] = [
-    PublishedRow {
-        name: "ω1",
-        length: 439.249,
-        p: [0.237, 0.143, 0.018, 0.0, 0.489, 0.445, 0.999, 1.0, 0.646],
-    },
-    PublishedRow {
-        name: "ω2",
-        length: 439.486,
-        p: [0.254, 0.164, 0.029, 0.0, 0.498, 0.441, 0.999, 0.997, 0.636],
-    },
-    PublishedRow {
-        name: "ω3",
-        length: 439.824,
-        p: [0.279, 0.182, 0.071, 0.007, 0.549, 0.457, 0.999, 1.0, 0.664],
-    },
-];
-
-/// Table II: Dijkstra, basic PSO, ACS (from the paper's reference \[18\]) and RCPSO.
-pub const TABLE_II: [PublishedRow; 4] = [
-    PublishedRow {
-        name: "Dijkstra",
-        length: 507.692,
-        p: [0.5; 9],
-    },
-    PublishedRow {
-        name: "Basic PSO",
-        length: 460.180,
-        p: [
-            0.330, 0.247, 0.182, 0.555, 0.364, 0.229, 0.458, 0.865, 0.609,
-        ],
-    },
-    PublishedRow {
-        name: "ACS",
-        length: 440.233,
-        p: [0.2, 0.1, 0.0, 0.0, 0.5, 0.5, 0.0, 1.0, 0.7],
-    },
-    PublishedRow {
-        name: "RCPSO",
-        length: 439.248,
-        p: [0.237, 0.143, 0.018, 0.0, 0.489, 0.445, 1.0, 1.0, 0.646],
-    },
-];
-
-/// The iteration around which the paper says each curve becomes stable (Figs. 6 and 7).
-pub mod published_stable {
-    /// RCPSO, ω1: "around the fortieth iterations".
-    pub const RCPSO_W1: f64 = 40.0;
-    /// RCPSO, ω2: "until the iteration of 190".
-    pub const RCPSO_W2: f64 = 190.0;
-    /// RCPSO, ω3: "about one hundred and fifty iterations".
-    pub const RCPSO_W3: f64 = 150.0;
-    /// ACS: "about 140 iterations".
-    pub const ACS: f64 = 140.0;
-    /// Basic PSO: "about 25-th".
-    pub const BASIC_PSO: f64 = 25.0;
-}
+/// The paper's Tables I and II and its stabilisation iterations, from the one home of
+/// the reference data.
+pub use rcpso_reference::published::{
+    Row as PublishedRow, TABLE_I, TABLE_II, stable as published_stable,
+};
 
 /// Scenario identifiers, in the order [`ReproduceConfig::scenarios`] returns them.
 pub mod ids {

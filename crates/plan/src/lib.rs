@@ -1,0 +1,81 @@
+//! One planning run with rcpso: what the command line, the Python package and a server
+//! need, and nothing more (no plotting, no parallel runs, no JSON library).
+//!
+//! - [`plan()`]: map and decomposition → the Dijkstra corridor (or the global optimum's)
+//!   → an optimizer → a [`PlanRecord`] (serde: the `rcpso plan --json` document);
+//!   [`optimize`] runs an optimizer on a corridor alone;
+//! - [`PlanSettings`]: the corridor ([`CorridorChoice`]), the optimizer ([`Algorithm`]),
+//!   the seed and every optimizer setting; [`Default`] is the paper's;
+//! - [`CorridorProblem`]: a corridor as an optimizer problem, the one place where
+//!   `rcpso-graph` and `rcpso-optimizer` meet;
+//! - [`MapFigure`]: a map with its links and paths as SVG text (the paper's Figs. 1, 2, 4).
+//!
+//! The crates below are re-exported whole ([`geometry`], [`graph`], [`optimizer`]), so
+//! that this crate alone is enough to plan; its own signatures take their types.
+//!
+//! # Planning on a map
+//! ```
+//! use rcpso_plan::geometry::{Map, maklink, map::MapOptions};
+//! use rcpso_plan::{PlanSettings, plan};
+//!
+//! let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../maps/paper.toml");
+//! let text = std::fs::read_to_string(path)?;
+//! let map = Map::from_toml_str(&text, "maps/paper.toml", &MapOptions::default())?.map;
+//! let decomposition = maklink::maklink(&map)?;
+//! let record = plan(&map, &decomposition, &PlanSettings::default())?;
+//! assert!((record.dijkstra.length - 507.6919).abs() < 1e-4);
+//! assert!((record.corridor_optimum - 439.0011).abs() < 1e-4);
+//! assert!(record.result.length - record.corridor_optimum < 1e-3);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
+//! # The crates together
+//! The same run stage by stage, each crate's own function:
+//! ```
+//! use rcpso_plan::CorridorProblem;
+//! use rcpso_plan::geometry::{Map, maklink, map::MapOptions};
+//! use rcpso_plan::graph::{dijkstra_path, exact_corridor, global_shortest_path};
+//! use rcpso_plan::optimizer::{PsoConfig, pso};
+//!
+//! let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../maps/paper.toml");
+//! let text = std::fs::read_to_string(path)?;
+//! let map = Map::from_toml_str(&text, "maps/paper.toml", &MapOptions::default())?.map;
+//! let decomposition = maklink::maklink(&map)?;
+//! assert_eq!(decomposition.links.len(), 25);
+//!
+//! let dijkstra = dijkstra_path(&decomposition, map.start, map.goal)?;
+//! assert!((dijkstra.length - 507.6919).abs() < 1e-4);
+//! let exact = exact_corridor(&dijkstra.corridor)?;
+//! assert!((exact.length - 439.0011).abs() < 1e-4);
+//! let global = global_shortest_path(&decomposition, map.start, map.goal)?;
+//! assert!((global.length - 437.7698).abs() < 1e-4);
+//!
+//! let problem = CorridorProblem::new(&dijkstra.corridor);
+//! let rcpso = pso(&problem, &PsoConfig::rcpso(), 0, &mut ())?;
+//! assert!(rcpso.best_cost - exact.length < 1e-3);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
+//! Nothing here reads files or prints: the command line does.
+#![cfg_attr(
+    not(test),
+    warn(clippy::unwrap_used, clippy::expect_used, clippy::panic)
+)]
+
+pub mod error;
+pub mod figure;
+pub mod problem;
+pub mod record;
+pub mod run;
+pub mod settings;
+
+pub use rcpso_geometry as geometry;
+pub use rcpso_graph as graph;
+pub use rcpso_optimizer as optimizer;
+
+pub use error::PlanningError;
+pub use figure::{MapFigure, Stroke};
+pub use problem::CorridorProblem;
+pub use record::{LinkRecord, PathRecord, PlanRecord, ResultRecord, Statistics};
+pub use run::{optimize, plan};
+pub use settings::{Algorithm, CorridorChoice, PlanSettings};

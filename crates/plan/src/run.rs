@@ -1,0 +1,113 @@
+//! One planning run: map → decomposition → Dijkstra corridor (or the global optimum's
+//! corridor) → an optimizer → a [`PlanRecord`].
+
+use std::time::Instant;
+
+use rcpso_geometry::{Decomposition, Map};
+use rcpso_graph::{
+    Corridor, GlobalPath, NetworkPath, dijkstra_path, exact_corridor, global_shortest_path,
+};
+use rcpso_optimizer::{Trace, acs, pso};
+
+use crate::error::PlanningError;
+use crate::problem::CorridorProblem;
+use crate::record::{PathRecord, PlanRecord, ResultRecord, Statistics};
+use crate::settings::{Algorithm, CorridorChoice, PlanSettings};
+
+/// Plans on `map` with its `decomposition` as `settings` say.
+///
+/// # Errors
+/// [`PlanningError::Plan`] when there is no collision-free path (or start or goal is
+/// not free); [`PlanningError::Optimizer`] for invalid optimizer settings.
+pub fn plan(
+    map: &Map,
+    decomposition: &Decomposition,
+    settings: &PlanSettings,
+) -> Result<PlanRecord, PlanningError> {
+    let dijkstra: NetworkPath = dijkstra_path(decomposition, map.start, map.goal)?;
+    let global: Option<GlobalPath> =
+        if settings.with_global || settings.corridor == CorridorChoice::Global {
+            Some(global_shortest_path(decomposition, map.start, map.goal)?)
+        } else {
+            None
+        };
+    let corridor = match (&global, settings.corridor) {
+        (Some(g), CorridorChoice::Global) => &g.corridor,
+        _ => &dijkstra.corridor,
+    };
+    let optimum = exact_corridor(corridor)?;
+    let (result, convergence, statistics) = optimize(corridor, settings)?;
+    Ok(PlanRecord {
+        map: map.name.clone(),
+        dijkstra: PathRecord::new(dijkstra.length, &dijkstra.corridor, dijkstra.points.clone()),
+        corridor: settings.corridor,
+        optimizer: settings.algorithm,
+        seed: settings.seed,
+        pso: matches!(settings.algorithm, Algorithm::Rcpso | Algorithm::Pso)
+            .then(|| settings.swarm()),
+        acs: (settings.algorithm == Algorithm::Acs).then_some(settings.acs),
+        corridor_optimum: optimum.length,
+        result,
+        convergence,
+        statistics,
+        global: global.map(|g| PathRecord::new(g.length, &g.corridor, g.points)),
+    })
+}
+
+/// Runs the chosen optimizer on a corridor: its result, convergence and E/D. A corridor
+/// without links (start and goal in one cell) needs no optimizer: the result is the
+/// straight segment, with no evaluations and empty curves.
+///
+/// # Errors
+/// [`PlanningError::Optimizer`] for invalid settings; [`PlanningError::Corridor`]
+/// for a corridor the exact solver cannot take.
+pub fn optimize(
+    corridor: &Corridor,
+    settings: &PlanSettings,
+) -> Result<(ResultRecord, Vec<f64>, Statistics), PlanningError> {
+    // Settings are checked first, also when there is nothing to optimize, and before
+    // anything is sized by them.
+    match settings.algorithm {
+        Algorithm::Exact => {}
+        Algorithm::Rcpso | Algorithm::Pso => settings.swarm().validate()?,
+        Algorithm::Acs => settings.acs.validate()?,
+    }
+    let problem = CorridorProblem::new(corridor);
+    let started = Instant::now();
+    let (p, evaluations, trace) = match settings.algorithm {
+        // Start and goal share a cell: the straight segment is the answer, nothing to
+        // optimize.
+        _ if corridor.dimension() == 0 => (Vec::new(), 0, Trace::default()),
+        Algorithm::Exact => {
+            let optimum = exact_corridor(corridor)?;
+            (optimum.p, 0, Trace::default())
+        }
+        Algorithm::Rcpso | Algorithm::Pso => {
+            let mut trace = Trace::with_capacity(settings.pso.iterations);
+            let outcome = pso(&problem, &settings.swarm(), settings.seed, &mut trace)?;
+            (outcome.best_position, outcome.evaluations, trace)
+        }
+        Algorithm::Acs => {
+            let mut trace = Trace::with_capacity(settings.acs.iterations);
+            let outcome = acs(&problem, &settings.acs, settings.seed, &mut trace)?;
+            (outcome.best_position, outcome.evaluations, trace)
+        }
+    };
+    let elapsed_ms = started.elapsed().as_secs_f64() * 1e3;
+    let length = corridor.length_at(&p)?;
+    let points = corridor.points_at(&p)?;
+    Ok((
+        ResultRecord {
+            length,
+            p,
+            points,
+            evaluations,
+            elapsed_ms,
+        },
+        trace.best,
+        Statistics {
+            e: trace.e,
+            d: trace.d,
+        },
+    ))
+}

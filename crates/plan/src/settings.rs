@@ -1,0 +1,102 @@
+//! What decides a planning run: the corridor, the optimizer and their settings.
+
+use rcpso_optimizer::{AcsConfig, PsoConfig};
+use serde::{Deserialize, Serialize};
+
+/// Which corridor the optimizer works in.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum CorridorChoice {
+    /// The links of the Dijkstra path on the network graph (the paper's).
+    #[default]
+    Dijkstra,
+    /// The links crossed by the global shortest path.
+    Global,
+}
+
+/// Which algorithm optimizes the corridor.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Algorithm {
+    /// The exact corridor optimum (funnel algorithm).
+    Exact,
+    /// Random coding PSO (the paper's).
+    #[default]
+    Rcpso,
+    /// Basic PSO.
+    Pso,
+    /// Ant Colony System on the 0.1 grid.
+    Acs,
+}
+
+impl Algorithm {
+    /// The name in tables and legends: "RCPSO", "basic PSO", "ACS", "exact".
+    pub fn label(self) -> &'static str {
+        match self {
+            Algorithm::Exact => "exact",
+            Algorithm::Rcpso => "RCPSO",
+            Algorithm::Pso => "basic PSO",
+            Algorithm::Acs => "ACS",
+        }
+    }
+}
+
+impl CorridorChoice {
+    /// The name in tables and legends: "Dijkstra", "global".
+    pub fn label(self) -> &'static str {
+        match self {
+            CorridorChoice::Dijkstra => "Dijkstra",
+            CorridorChoice::Global => "global",
+        }
+    }
+}
+
+/// Everything that decides a planning run.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PlanSettings {
+    /// The corridor.
+    pub corridor: CorridorChoice,
+    /// The optimizer.
+    pub algorithm: Algorithm,
+    /// The seed of the optimizer's random generator.
+    pub seed: u64,
+    /// Swarm settings, for RCPSO and basic PSO. The variant's own parts (crossover and
+    /// boundary handling) are set from [`PlanSettings::algorithm`], so only the shared
+    /// settings (particles, iterations, c1, c2, inertia, random factors, velocity limit)
+    /// matter here.
+    pub pso: PsoConfig,
+    /// ACS settings.
+    pub acs: AcsConfig,
+    /// Whether to compute the global optimum even when the corridor is Dijkstra's.
+    pub with_global: bool,
+}
+
+impl Default for PlanSettings {
+    /// The paper's settings: RCPSO in the Dijkstra corridor, seed 0.
+    fn default() -> Self {
+        PlanSettings {
+            corridor: CorridorChoice::Dijkstra,
+            algorithm: Algorithm::Rcpso,
+            seed: 0,
+            pso: PsoConfig::rcpso(),
+            acs: AcsConfig::default(),
+            with_global: false,
+        }
+    }
+}
+
+impl PlanSettings {
+    /// The swarm configuration the algorithm runs with: RCPSO's crossover and
+    /// re-sampling, or basic PSO's clamping, over the shared settings.
+    pub fn swarm(&self) -> PsoConfig {
+        let variant = match self.algorithm {
+            Algorithm::Pso => PsoConfig::basic(),
+            _ => PsoConfig::rcpso(),
+        };
+        PsoConfig {
+            boundary: variant.boundary,
+            crossover: variant.crossover,
+            ..self.pso
+        }
+    }
+}
