@@ -7,10 +7,16 @@
 //!   non-zero with a diff when a number differs. Beyond the paper, it also runs the
 //!   random-corridor study (RCPSO against the exact optimum on the Dijkstra corridors
 //!   of 60 random maps) into `random-corridors.csv` and a section of `REPORT.md`.
+//! - `cargo xtask tidy`: checks what ARCHITECTURE.md states mechanically (dependency
+//!   direction, no I/O or printing in library crates, no unwrap outside tests, ...; see
+//!   `tidy.rs`), exiting non-zero with every violation as `path:line: rule: what`. The
+//!   `tidy` test runs the same checks under `cargo test`.
 //!
 //! The experiments themselves live in `rcpso-experiments`; this binary only reads the
 //! map, drives the progress bar and writes or compares the files.
 #![allow(clippy::print_stdout, clippy::print_stderr)]
+
+mod tidy;
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -36,6 +42,8 @@ struct Cli {
 enum Task {
     /// Reproduce the paper's tables and figures into results/ (or check them).
     Reproduce(ReproduceArgs),
+    /// Check the rules of ARCHITECTURE.md mechanically (exit non-zero on a violation).
+    Tidy,
 }
 
 #[derive(clap::Args)]
@@ -63,6 +71,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let outcome = match cli.task {
         Task::Reproduce(args) => reproduce_task(&args),
+        Task::Tidy => tidy_task(),
     };
     match outcome {
         Ok(code) => code,
@@ -76,6 +85,27 @@ fn main() -> ExitCode {
 fn workspace_root() -> PathBuf {
     let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
     manifest.parent().unwrap_or(manifest).to_path_buf()
+}
+
+fn tidy_task() -> Result<ExitCode> {
+    let report = tidy::check(&workspace_root())?;
+    println!("xtask tidy: {} allow markers", report.allowances.len());
+    for allowance in &report.allowances {
+        println!("  allowed {allowance}");
+    }
+    for violation in &report.violations {
+        eprintln!("{violation}");
+    }
+    if report.violations.is_empty() {
+        println!("xtask tidy: {} source files, no violations", report.files);
+        return Ok(ExitCode::SUCCESS);
+    }
+    eprintln!(
+        "xtask tidy: {} violations in {} source files",
+        report.violations.len(),
+        report.files
+    );
+    Ok(ExitCode::FAILURE)
 }
 
 fn reproduce_task(args: &ReproduceArgs) -> Result<ExitCode> {
