@@ -13,6 +13,7 @@ use rcpso_graph::{Corridor, dijkstra_path};
 pub fn paper_map() -> Map {
     let text = include_str!("../../maps/paper.toml");
     Map::from_toml_str(text, "maps/paper.toml", &MapOptions::default())
+        // tidy: allow(unwrap) a bench fixture from a known-valid input; a failure is a broken checkout
         .expect("maps/paper.toml loads")
         .map
 }
@@ -22,8 +23,10 @@ pub fn paper_map() -> Map {
 /// regression tests pin it down).
 pub fn paper_corridor() -> Corridor {
     let map = paper_map();
+    // tidy: allow(unwrap) a bench fixture from a known-valid input; a failure is a broken checkout
     let decomposition = maklink::maklink(&map).expect("the paper map decomposes");
     dijkstra_path(&decomposition, map.start, map.goal)
+        // tidy: allow(unwrap) a bench fixture from a known-valid input; a failure is a broken checkout
         .expect("the paper map has a path")
         .corridor
 }
@@ -37,8 +40,10 @@ pub fn random_map(obstacles: usize) -> Map {
         size: 36.0 * (obstacles as f64).sqrt().max(10.0),
         concave_share: 0.25,
     };
+    // tidy: allow(unwrap) a bench fixture from a known-valid input; a failure is a broken checkout
     let spec = generate(&options).expect("valid generator options");
     Map::from_spec(&spec, "bench", &MapOptions::default())
+        // tidy: allow(unwrap) a bench fixture from a known-valid input; a failure is a broken checkout
         .expect("generated maps are valid")
         .map
 }

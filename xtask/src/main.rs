@@ -7,10 +7,16 @@
 //!   non-zero with a diff when a number differs. Beyond the paper, it also runs the
 //!   random-corridor study (RCPSO against the exact optimum on the Dijkstra corridors
 //!   of 60 random maps) into `random-corridors.csv` and a section of `REPORT.md`.
+//! - `cargo xtask tidy`: checks what ARCHITECTURE.md states mechanically (dependency
+//!   direction, no I/O or printing in library crates, no unwrap outside tests, ...; see
+//!   `tidy.rs`), exiting non-zero with every violation as `path:line: rule: what`. The
+//!   `tidy` test runs the same checks under `cargo test`.
 //!
 //! The experiments themselves live in `rcpso-paper`; this binary only reads the
 //! map, drives the progress bar and writes or compares the files.
 #![allow(clippy::print_stdout, clippy::print_stderr)]
+
+mod tidy;
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -20,8 +26,9 @@ use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 use rcpso_paper::report::{OutputFile, RunInfo, compare};
-use rcpso_paper::reproduce::{ReproduceConfig, reproduce};
+use rcpso_paper::reproduce::{ReproduceConfig, Reproduction, reproduce};
 use rcpso_paper::scenario::{Execution, Setup};
+use rcpso_paper::variants::variants;
 use rcpso_plan::geometry::{Map, MapOptions};
 
 /// rcpso project tasks.
@@ -36,6 +43,8 @@ struct Cli {
 enum Task {
     /// Reproduce the paper's tables and figures into results/ (or check them).
     Reproduce(ReproduceArgs),
+    /// Check the rules of ARCHITECTURE.md mechanically (exit non-zero on a violation).
+    Tidy,
 }
 
 #[derive(clap::Args)]
@@ -54,6 +63,8 @@ struct ReproduceArgs {
 
 /// The paper's map, relative to the workspace root.
 const MAP: &str = "maps/paper.toml";
+/// The variants' tables, relative to the output folder.
+const VARIANTS: &str = "VARIANTS.md";
 /// The default output folder, relative to the workspace root.
 const RESULTS: &str = "results";
 /// At most this many differing lines are printed by `--check`.
@@ -63,6 +74,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let outcome = match cli.task {
         Task::Reproduce(args) => reproduce_task(&args),
+        Task::Tidy => tidy_task(),
     };
     match outcome {
         Ok(code) => code,
@@ -76,6 +88,27 @@ fn main() -> ExitCode {
 fn workspace_root() -> PathBuf {
     let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
     manifest.parent().unwrap_or(manifest).to_path_buf()
+}
+
+fn tidy_task() -> Result<ExitCode> {
+    let report = tidy::check(&workspace_root())?;
+    println!("xtask tidy: {} allow markers", report.allowances.len());
+    for allowance in &report.allowances {
+        println!("  allowed {allowance}");
+    }
+    for violation in &report.violations {
+        eprintln!("{violation}");
+    }
+    if report.violations.is_empty() {
+        println!("xtask tidy: {} source files, no violations", report.files);
+        return Ok(ExitCode::SUCCESS);
+    }
+    eprintln!(
+        "xtask tidy: {} violations in {} source files",
+        report.violations.len(),
+        report.files
+    );
+    Ok(ExitCode::FAILURE)
 }
 
 fn reproduce_task(args: &ReproduceArgs) -> Result<ExitCode> {
@@ -127,16 +160,19 @@ fn reproduce_task(args: &ReproduceArgs) -> Result<ExitCode> {
         command,
         map_source: MAP.to_string(),
     };
+    let variants = variants_file(&reproduction)?;
     let _ = reproduction.files(&info)?;
     let total = started.elapsed();
     info.run_time = format!(
-        "{} from reading the map to the last file built ({} in {}; release build, {} threads)",
+        "{} from reading the map to the last file built ({} in {}; {}, {} threads)",
         seconds(total),
         work(&config),
         seconds(runs_time),
+        profile(),
         threads()
     );
-    let files = reproduction.files(&info)?;
+    let mut files = reproduction.files(&info)?;
+    files.push(variants);
 
     if args.check {
         let differences = compare(&files, &|rel| std::fs::read_to_string(out.join(rel)).ok());
@@ -168,9 +204,9 @@ fn reproduce_task(args: &ReproduceArgs) -> Result<ExitCode> {
         return Ok(ExitCode::FAILURE);
     }
 
-    write_files(&out, &files)?;
+    let written = write_files(&out, &files)?;
     println!(
-        "xtask: wrote {} files to {} ({}; {})",
+        "xtask: wrote {written} of {} files to {} (the others are unchanged; {}; {})",
         files.len(),
         out.display(),
         work(&config),
@@ -179,17 +215,62 @@ fn reproduce_task(args: &ReproduceArgs) -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-fn write_files(out: &Path, files: &[OutputFile]) -> Result<()> {
+/// `VARIANTS.md`: the optimizer's variants over the same seeds on the paper's corridor.
+fn variants_file(reproduction: &Reproduction) -> Result<OutputFile> {
+    let setup = &reproduction.setup;
+    let grid = reproduction
+        .grid_optimum
+        .as_ref()
+        .map_or(f64::NAN, |g| g.length);
+    let variants = variants(
+        &setup.dijkstra.corridor,
+        setup.dijkstra_optimum.length,
+        grid,
+        reproduction.config.runs,
+    )?;
+    Ok(OutputFile {
+        path: VARIANTS.to_string(),
+        contents: variants.markdown(),
+        checked: true,
+    })
+}
+
+/// Writes the files that changed, and returns how many. A file whose only differences
+/// are in lines `--check` does not compare (machine, run time) is left as it is, so that
+/// a run that changes nothing leaves the work tree clean.
+fn write_files(out: &Path, files: &[OutputFile]) -> Result<usize> {
+    let mut written = 0;
     for f in files {
         let path = out.join(&f.path);
+        let old = std::fs::read_to_string(&path).ok();
+        let unchanged = match &old {
+            Some(old) if *old == f.contents => true,
+            Some(old) => {
+                f.checked && compare(std::slice::from_ref(f), &|_| Some(old.clone())).is_empty()
+            }
+            None => false,
+        };
+        if unchanged {
+            continue;
+        }
         if let Some(dir) = path.parent() {
             std::fs::create_dir_all(dir)
                 .with_context(|| format!("cannot create {}", dir.display()))?;
         }
         std::fs::write(&path, &f.contents)
             .with_context(|| format!("cannot write {}", path.display()))?;
+        written += 1;
     }
-    Ok(())
+    Ok(written)
+}
+
+/// The build profile, for the report's run-time line.
+fn profile() -> &'static str {
+    if cfg!(debug_assertions) {
+        "dev profile: our crates at opt-level 1, dependencies at 3"
+    } else {
+        "release build"
+    }
 }
 
 /// What a reproduction runs: "180 runs and 60 random maps".

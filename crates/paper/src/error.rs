@@ -25,4 +25,7 @@ pub enum ExperimentError {
     /// Invalid optimizer settings.
     #[error(transparent)]
     Optimizer(#[from] rcpso_optimizer::OptimizerError),
+    /// Nothing to run: zero seeds.
+    #[error("no seeds to run (0 seeds)")]
+    NoSeeds,
 }

@@ -10,7 +10,9 @@
 //!   comparison behind `cargo xtask reproduce --check`;
 //! - [`chart`]: line charts with plotters' SVG backend (Figs. 5–8);
 //! - [`study`]: beyond the paper, RCPSO against the exact optimum on the Dijkstra
-//!   corridors of random maps, by corridor size.
+//!   corridors of random maps, by corridor size;
+//! - [`variants`]: beyond the paper, the optimizer's variants and settings over the same
+//!   seeds on the paper's corridor.
 //!
 //! Nothing here writes files or prints: the command line and `cargo xtask` do.
 #![cfg_attr(
@@ -25,5 +27,6 @@ pub mod report;
 pub mod reproduce;
 pub mod scenario;
 pub mod study;
+pub mod variants;
 
 pub use error::ExperimentError;

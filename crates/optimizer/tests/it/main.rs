@@ -7,5 +7,4 @@ mod errors;
 mod observers;
 mod properties;
 mod published;
-mod report;
 mod statistics;

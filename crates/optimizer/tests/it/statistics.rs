@@ -10,11 +10,10 @@ pub const SEEDS: u64 = 30;
 /// The published RCPSO length.
 const PUBLISHED_RCPSO: f64 = 439.25;
 
-/// Median, mean, min and max of a sample.
+/// Median, min and max of a sample.
 #[derive(Debug, Clone, Copy)]
 pub struct Summary {
     pub median: f64,
-    pub mean: f64,
     pub min: f64,
     pub max: f64,
 }
@@ -31,7 +30,6 @@ impl Summary {
         };
         Summary {
             median,
-            mean: xs.iter().sum::<f64>() / n as f64,
             min: xs[0],
             max: xs[n - 1],
         }
