@@ -21,9 +21,10 @@ pub mod exact;
 pub mod global;
 mod mesh;
 pub mod network;
+mod visibility;
 
 pub use corridor::Corridor;
-pub use error::{CorridorError, PlanError};
+pub use error::{CorridorError, DecompositionError, PlanError};
 pub use exact::{CorridorOptimum, exact_corridor};
 pub use global::{GlobalPath, global_shortest_path};
 pub use network::{NetworkGraph, NetworkNode, NetworkPath, dijkstra_path, network_shortest_path};

@@ -1,12 +1,13 @@
 //! The decomposition seen as a navigation mesh: which cell lies across each cell edge,
-//! which cells meet at each obstacle vertex, and which cells hold a point.
+//! which cells meet at each obstacle vertex (and the links fanning out of it between
+//! two of them), and which cells hold a point.
 
 use std::collections::HashMap;
 
 use rcpso_geometry::predicates::{Orientation, on_segment, orient};
 use rcpso_geometry::{Decomposition, Point, point_key};
 
-use crate::error::PlanError;
+use crate::error::DecompositionError;
 
 /// Across a cell edge: the link it lies on and the cell on the other side.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -30,28 +31,27 @@ pub(crate) struct Mesh<'a> {
 }
 
 impl<'a> Mesh<'a> {
+    /// # Errors
+    /// [`DecompositionError::MissingLink`], [`DecompositionError::LinkInManyCells`].
+    ///
     /// # Complexity
     /// O(sum over cells of edges x links of the cell), linear in practice.
-    pub fn new(dec: &'a Decomposition) -> Result<Self, PlanError> {
-        let n_links = dec.links.len();
-        let mut link_cells: Vec<Vec<usize>> = vec![Vec::new(); n_links];
+    pub fn new(dec: &'a Decomposition) -> Result<Self, DecompositionError> {
+        check_link_indices(dec)?;
+        let mut link_cells: Vec<Vec<usize>> = vec![Vec::new(); dec.links.len()];
         for (c, cell) in dec.cells.iter().enumerate() {
             for &l in &cell.links {
-                let Some(slot) = link_cells.get_mut(l) else {
-                    return Err(PlanError::InvalidDecomposition(format!(
-                        "cell {c} lists link {l}, there are {n_links} links"
-                    )));
-                };
+                let slot = &mut link_cells[l];
                 if !slot.contains(&c) {
                     slot.push(c);
                 }
             }
         }
         if let Some(l) = link_cells.iter().position(|cs| cs.len() > 2) {
-            return Err(PlanError::InvalidDecomposition(format!(
-                "link {l} bounds {} cells",
-                link_cells[l].len()
-            )));
+            return Err(DecompositionError::LinkInManyCells {
+                link: l,
+                cells: std::mem::take(&mut link_cells[l]),
+            });
         }
         let mut vertices = Vec::new();
         let mut ids: HashMap<(u64, u64), usize> = HashMap::new();
@@ -119,6 +119,40 @@ impl<'a> Mesh<'a> {
         (vs[(i + n - 1) % n], vs[(i + 1) % n])
     }
 
+    /// The links out of obstacle vertex `id` between cells `from` and `to`, going round
+    /// it through free space (counter-clockwise tried first); `None` if neither way
+    /// round reaches `to`.
+    ///
+    /// # Complexity
+    /// O(cells at the vertex x their sizes).
+    pub fn fan(&self, id: usize, from: usize, to: usize) -> Option<Vec<usize>> {
+        if from == to {
+            return Some(Vec::new());
+        }
+        let limit = self.vertex_cells.get(id)?.len() + 1;
+        for forward in [true, false] {
+            let mut cur = from;
+            let mut links = Vec::new();
+            for _ in 0..limit {
+                let ids = self.vertex_id.get(cur)?;
+                let Some(j) = ids.iter().position(|&v| v == Some(id)) else {
+                    break;
+                };
+                let m = ids.len();
+                let e = if forward { j } else { (j + m - 1) % m };
+                let Some(acr) = self.across[cur][e] else {
+                    break;
+                };
+                links.push(acr.link);
+                cur = acr.cell;
+                if cur == to {
+                    return Some(links);
+                }
+            }
+        }
+        None
+    }
+
     /// The cells whose closed polygon holds `p`.
     ///
     /// # Complexity
@@ -132,6 +166,23 @@ impl<'a> Mesh<'a> {
             .map(|(c, _)| c)
             .collect()
     }
+}
+
+/// Checks that every link index a cell lists exists.
+///
+/// # Errors
+/// [`DecompositionError::MissingLink`] for the first cell (then link) that does not.
+///
+/// # Complexity
+/// O(total links listed by the cells).
+pub(crate) fn check_link_indices(dec: &Decomposition) -> Result<(), DecompositionError> {
+    let links = dec.links.len();
+    for (cell, c) in dec.cells.iter().enumerate() {
+        if let Some(&link) = c.links.iter().find(|&&l| l >= links) {
+            return Err(DecompositionError::MissingLink { cell, link, links });
+        }
+    }
+    Ok(())
 }
 
 /// Whether the closed convex counter-clockwise polygon `vs` holds `p` (exact).
@@ -209,10 +260,27 @@ pub(crate) mod tests {
     #[test]
     fn bad_link_index_is_an_error() {
         let mut dec = two_cells(true);
-        dec.cells[0].links.push(7);
-        assert!(matches!(
-            Mesh::new(&dec),
-            Err(PlanError::InvalidDecomposition(_))
-        ));
+        dec.cells[1].links.push(7);
+        assert_eq!(
+            Mesh::new(&dec).err(),
+            Some(DecompositionError::MissingLink {
+                cell: 1,
+                link: 7,
+                links: 1
+            })
+        );
+    }
+
+    #[test]
+    fn link_of_three_cells_is_an_error() {
+        let mut dec = two_cells(true);
+        dec.cells.push(dec.cells[0].clone());
+        assert_eq!(
+            Mesh::new(&dec).err(),
+            Some(DecompositionError::LinkInManyCells {
+                link: 0,
+                cells: vec![0, 1, 2]
+            })
+        );
     }
 }

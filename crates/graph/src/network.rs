@@ -51,8 +51,9 @@ impl NetworkGraph {
     ///
     /// # Errors
     /// [`PlanError::NonFinite`], [`PlanError::StartNotFree`], [`PlanError::GoalNotFree`]
-    /// when a point is in no cell, [`PlanError::InvalidDecomposition`] when a cell
-    /// names a link that does not exist.
+    /// when a point is in no cell, [`PlanError::InvalidDecomposition`]
+    /// ([`DecompositionError::MissingLink`](crate::DecompositionError::MissingLink))
+    /// when a cell names a link that does not exist.
     ///
     /// # Complexity
     /// O(n + sum over cells of m_c^2) for n links and m_c links on cell c, plus
@@ -63,17 +64,8 @@ impl NetworkGraph {
         goal: Point,
     ) -> Result<Self, PlanError> {
         check_finite(start, goal)?;
+        crate::mesh::check_link_indices(decomposition)?;
         let n = decomposition.links.len();
-        if let Some((c, l)) = decomposition
-            .cells
-            .iter()
-            .enumerate()
-            .find_map(|(c, cell)| cell.links.iter().find(|&&l| l >= n).map(|&l| (c, l)))
-        {
-            return Err(PlanError::InvalidDecomposition(format!(
-                "cell {c} lists link {l}, there are {n} links"
-            )));
-        }
         let mut graph = UnGraph::with_capacity(n + 2, n * 4);
         for (i, link) in decomposition.links.iter().enumerate() {
             graph.add_node(NetworkNode::Link {
