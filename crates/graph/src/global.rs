@@ -5,8 +5,8 @@
 //! an edge only where its line is tangent to the obstacle at each obstacle-vertex end),
 //! with the graph discovered lazily: when a node is expanded, its visible vertices are
 //! found by pushing view cones out through the convex cells of the decomposition
-//! ([`crate::visibility`]). Touching obstacle boundaries (sliding along an edge, passing
-//! through a vertex) is allowed; entering an obstacle's interior is not.
+//! (the private `visibility` module). Touching obstacle boundaries (sliding along an
+//! edge, passing through a vertex) is allowed; entering an obstacle's interior is not.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -280,6 +280,29 @@ mod tests {
         assert_eq!(
             global_shortest_path(&dec, pt(0.5, f64::INFINITY), pt(1.5, 0.5)),
             Err(PlanError::NonFinite)
+        );
+    }
+
+    #[test]
+    fn inconsistent_decompositions_are_typed_errors() {
+        let mut dec = two_cells(true);
+        dec.cells[0].links.push(3);
+        assert_eq!(
+            global_shortest_path(&dec, pt(0.5, 0.5), pt(1.5, 0.5)),
+            Err(PlanError::InvalidDecomposition(
+                DecompositionError::MissingLink {
+                    cell: 0,
+                    link: 3,
+                    links: 1
+                }
+            ))
+        );
+        let mut dec = two_cells(true);
+        dec.cells.push(dec.cells[1].clone());
+        let err = global_shortest_path(&dec, pt(0.5, 0.5), pt(1.5, 0.5)).unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "inconsistent decomposition: link 0 bounds 3 cells (0, 1, 2), a link bounds at most two"
         );
     }
 

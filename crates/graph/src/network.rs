@@ -274,5 +274,17 @@ mod tests {
             dijkstra_path(&dec, pt(f64::NAN, 0.5), pt(1.5, 0.5)),
             Err(PlanError::NonFinite)
         );
+        let mut dec = two_cells(true);
+        dec.cells[1].links.push(1);
+        assert_eq!(
+            dijkstra_path(&dec, pt(0.5, 0.5), pt(1.5, 0.5)),
+            Err(PlanError::InvalidDecomposition(
+                crate::DecompositionError::MissingLink {
+                    cell: 1,
+                    link: 1,
+                    links: 1
+                }
+            ))
+        );
     }
 }
