@@ -9,11 +9,18 @@ mod output;
 
 use std::process::ExitCode;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory as _, FromArgMatches as _, Parser, Subcommand};
+
+/// Where the map format is described, under the help of every command that reads a map.
+const MAP_HELP: &str = "\
+Map files are TOML: `start`, `goal`, `[bounds]` with `min` and `max`, any number of
+`[[obstacle]]` with `vertices`, and optionally `name`, `robot_radius` and
+`[[pinned_link]]`s. The format, and what the loader refuses or repairs, is the README's
+\"Map files\" section; examples are in maps/ (maps/paper.toml is the paper's map).";
 
 /// Global path planning for mobile robots among polygonal obstacles (MAKLINK + RCPSO).
 #[derive(Parser)]
-#[command(name = "rcpso", version, about)]
+#[command(name = "rcpso", version, about, after_help = MAP_HELP)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -22,12 +29,15 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     /// Validate a map file and print a summary.
+    #[command(after_help = MAP_HELP)]
     Check(cmd::check::Args),
     /// Build the MAKLINK decomposition of a map.
+    #[command(after_help = MAP_HELP)]
     Maklink(cmd::maklink::Args),
     /// Print a random valid map (TOML) on stdout.
     Generate(cmd::generate::Args),
     /// Plan a path: Dijkstra on the network graph, then optimize the corridor.
+    #[command(after_help = MAP_HELP)]
     Plan(cmd::plan::Args),
 }
 
@@ -64,13 +74,18 @@ fn main() -> ExitCode {
     std::panic::set_hook(Box::new(|info| {
         eprintln!("rcpso: internal error: {info}");
     }));
-    let cli = Cli::parse();
-    let result = std::panic::catch_unwind(|| match cli.command {
+    // The matches too, not only the parsed values: `plan` asks which flags the user gave.
+    let matches = Cli::command().get_matches();
+    let cli = Cli::from_arg_matches(&matches).unwrap_or_else(|e| e.exit());
+    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| match cli.command {
         Command::Check(args) => cmd::check::run(args),
         Command::Maklink(args) => cmd::maklink::run(args),
         Command::Generate(args) => cmd::generate::run(args),
-        Command::Plan(args) => cmd::plan::run(args),
-    });
+        Command::Plan(args) => match matches.subcommand_matches("plan") {
+            Some(given) => cmd::plan::run(args, given),
+            None => Err(Failure::Internal(anyhow::anyhow!("no matches for `plan`"))),
+        },
+    }));
     match result {
         Ok(Ok(())) => ExitCode::SUCCESS,
         Ok(Err(Failure::BadInput(e))) => {

@@ -11,10 +11,14 @@ use rcpso_optimizer::{Trace, acs, pso};
 
 use crate::error::PlanningError;
 use crate::problem::CorridorProblem;
-use crate::record::{PathRecord, PlanRecord, ResultRecord, Statistics};
+use crate::record::{
+    PathRecord, PlanRecord, ResultRecord, Statistics, merge_close_points, merge_tolerance,
+};
 use crate::settings::{Algorithm, CorridorChoice, PlanSettings};
 
-/// Plans on `map` with its `decomposition` as `settings` say.
+/// Plans on `map` with its `decomposition` as `settings` say. The records' waypoints
+/// are merged where consecutive ones are at most [`merge_tolerance`] apart
+/// ([`merge_close_points`]); lengths are the exact ones.
 ///
 /// # Errors
 /// [`PlanningError::Plan`] when there is no collision-free path (or start or goal is
@@ -36,10 +40,15 @@ pub fn plan(
         _ => &dijkstra.corridor,
     };
     let optimum = exact_corridor(corridor)?;
-    let (result, convergence, statistics) = optimize(corridor, settings)?;
+    let (mut result, convergence, statistics) = optimize(corridor, settings)?;
+    let tolerance = merge_tolerance(&map.bounds);
+    result.points = merge_close_points(&result.points, tolerance);
+    let path = |length: f64, corridor: &Corridor, points: &[_]| {
+        PathRecord::new(length, corridor, merge_close_points(points, tolerance))
+    };
     Ok(PlanRecord {
         map: map.name.clone(),
-        dijkstra: PathRecord::new(dijkstra.length, &dijkstra.corridor, dijkstra.points.clone()),
+        dijkstra: path(dijkstra.length, &dijkstra.corridor, &dijkstra.points),
         corridor: settings.corridor,
         optimizer: settings.algorithm,
         seed: settings.seed,
@@ -50,7 +59,7 @@ pub fn plan(
         result,
         convergence,
         statistics,
-        global: global.map(|g| PathRecord::new(g.length, &g.corridor, g.points)),
+        global: global.map(|g| path(g.length, &g.corridor, &g.points)),
     })
 }
 

@@ -4,6 +4,7 @@ use std::path::PathBuf;
 
 use std::fmt::Write as _;
 
+use crate::output::Decimals;
 use crate::{Failure, emit};
 
 /// Validate a map file and print a summary.
@@ -17,6 +18,7 @@ pub(crate) fn run(args: Args) -> Result<(), Failure> {
     let map = super::load_map(&args.map)?;
     let vertices: usize = map.obstacles.iter().map(|o| o.polygon.len()).sum();
     let merged = map.obstacles.iter().filter(|o| o.sources.len() > 1).count();
+    let n = Decimals::new(&map.bounds);
     let mut out = String::new();
     writeln!(out, "{}: ok", args.map.display())?;
     if let Some(name) = &map.name {
@@ -25,11 +27,14 @@ pub(crate) fn run(args: Args) -> Result<(), Failure> {
     writeln!(
         out,
         "  bounds:       [{}, {}] x [{}, {}]",
-        map.bounds.min.x, map.bounds.max.x, map.bounds.min.y, map.bounds.max.y
+        n.number(map.bounds.min.x),
+        n.number(map.bounds.max.x),
+        n.number(map.bounds.min.y),
+        n.number(map.bounds.max.y)
     )?;
-    writeln!(out, "  start:        ({}, {})", map.start.x, map.start.y)?;
-    writeln!(out, "  goal:         ({}, {})", map.goal.x, map.goal.y)?;
-    writeln!(out, "  robot radius: {}", map.robot_radius)?;
+    writeln!(out, "  start:        {}", n.point(map.start))?;
+    writeln!(out, "  goal:         {}", n.point(map.goal))?;
+    writeln!(out, "  robot radius: {}", n.number(map.robot_radius))?;
     writeln!(
         out,
         "  obstacles:    {} ({} merged from several), {} vertices",

@@ -1,12 +1,12 @@
 //! `rcpso maklink MAP [--json] [--svg FILE]`.
 
+use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use rcpso_plan::MapFigure;
+use rcpso_plan::geometry::{Decomposition, LinkKind};
 
-use std::fmt::Write as _;
-
-use crate::output::DecompositionJson;
+use crate::output::{Decimals, DecompositionJson};
 use crate::{Failure, emit};
 
 /// Build the MAKLINK decomposition of a map: free links and convex cells.
@@ -14,7 +14,8 @@ use crate::{Failure, emit};
 pub(crate) struct Args {
     /// The map file (TOML).
     map: PathBuf,
-    /// Print the decomposition as JSON on stdout (links, cells, obstacles).
+    /// Print the decomposition as JSON on stdout (links, cells, obstacles), every
+    /// coordinate with its full f64 precision (text output rounds them).
     #[arg(long)]
     json: bool,
     /// Draw the map, its links and their midpoints as SVG into FILE (the paper's Fig. 1).
@@ -23,6 +24,9 @@ pub(crate) struct Args {
 }
 
 pub(crate) fn run(args: Args) -> Result<(), Failure> {
+    if let Some(svg) = &args.svg {
+        super::refuse_overwriting_inputs(svg, &[&args.map])?;
+    }
     let map = super::load_map(&args.map)?;
     let d = super::decompose(&map, &args.map)?;
     if let Some(svg) = &args.svg {
@@ -33,47 +37,50 @@ pub(crate) fn run(args: Args) -> Result<(), Failure> {
             d.cells.len()
         );
         let figure = MapFigure::new(&d, map.start, map.goal).title(title);
-        super::write_file(svg, &figure.to_svg())?;
+        let what = format!(
+            "Fig. 1: the map, its {} free links numbered, their midpoints, start and goal",
+            d.links.len()
+        );
+        super::write_file(svg, &figure.to_svg(), &what)?;
     }
     let mut out = String::new();
     if args.json {
         out = serde_json::to_string(&DecompositionJson::new(&d))?;
         out.push('\n');
     } else {
+        let n = Decimals::new(&map.bounds);
         writeln!(
             out,
             "{}: {} free links ({} pinned, {} obstacle, {} wall), {} cells",
             args.map.display(),
             d.links.len(),
-            count(&d, rcpso_plan::geometry::LinkKind::Pinned),
-            count(&d, rcpso_plan::geometry::LinkKind::Obstacle),
-            count(&d, rcpso_plan::geometry::LinkKind::Wall),
+            count(&d, LinkKind::Pinned),
+            count(&d, LinkKind::Obstacle),
+            count(&d, LinkKind::Wall),
             d.cells.len()
         )?;
         for (i, l) in d.links.iter().enumerate() {
             writeln!(
                 out,
-                "  {:>3} {:<8} ({}, {}) -> ({}, {})",
+                "  {:>3} {:<8} {} -> {}",
                 i + 1,
                 kind_name(l.kind),
-                l.from.x,
-                l.from.y,
-                l.to.x,
-                l.to.y
+                n.point(l.from),
+                n.point(l.to)
             )?;
         }
     }
     emit(&out)
 }
 
-fn count(d: &rcpso_plan::geometry::Decomposition, kind: rcpso_plan::geometry::LinkKind) -> usize {
+fn count(d: &Decomposition, kind: LinkKind) -> usize {
     d.links.iter().filter(|l| l.kind == kind).count()
 }
 
-pub(crate) fn kind_name(kind: rcpso_plan::geometry::LinkKind) -> &'static str {
+fn kind_name(kind: LinkKind) -> &'static str {
     match kind {
-        rcpso_plan::geometry::LinkKind::Obstacle => "obstacle",
-        rcpso_plan::geometry::LinkKind::Wall => "wall",
-        rcpso_plan::geometry::LinkKind::Pinned => "pinned",
+        LinkKind::Obstacle => "obstacle",
+        LinkKind::Wall => "wall",
+        LinkKind::Pinned => "pinned",
     }
 }

@@ -45,9 +45,31 @@ pub(crate) fn decompose(map: &Map, path: &Path) -> Result<Decomposition, Failure
     })
 }
 
-/// Writes `text` to `path`.
-pub(crate) fn write_file(path: &Path, text: &str) -> Result<(), Failure> {
+/// Refuses an `output` file that is one of the `inputs` (after following links and
+/// `..`): `--svg maps/paper.toml` would destroy the map. An output that does not exist yet
+/// is fine.
+pub(crate) fn refuse_overwriting_inputs(output: &Path, inputs: &[&Path]) -> Result<(), Failure> {
+    let Ok(out) = std::fs::canonicalize(output) else {
+        return Ok(());
+    };
+    match inputs
+        .iter()
+        .find(|input| std::fs::canonicalize(input).is_ok_and(|i| i == out))
+    {
+        Some(input) => Err(bad_input(anyhow::anyhow!(
+            "refusing to write {} over the input file {}: choose another output file",
+            output.display(),
+            input.display()
+        ))),
+        None => Ok(()),
+    }
+}
+
+/// Writes `text` to `path`, and says on stderr what was written (`what`).
+pub(crate) fn write_file(path: &Path, text: &str, what: &str) -> Result<(), Failure> {
     std::fs::write(path, text)
         .with_context(|| format!("cannot write {}", path.display()))
-        .map_err(bad_input)
+        .map_err(bad_input)?;
+    eprintln!("rcpso: wrote {} ({what})", path.display());
+    Ok(())
 }

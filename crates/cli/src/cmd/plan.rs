@@ -3,13 +3,16 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use clap::ValueEnum;
+use clap::parser::ValueSource;
+use clap::{ArgMatches, ValueEnum};
 use rcpso_plan::MapFigure;
 use rcpso_plan::PlanningError;
+use rcpso_plan::geometry::{Decomposition, Map};
 use rcpso_plan::optimizer::inertia::{DEFAULT_W_MAX, DEFAULT_W_MIN, PAPER_W};
 use rcpso_plan::optimizer::{Inertia, RandomFactors};
 use rcpso_plan::{Algorithm, CorridorChoice, PlanRecord, PlanSettings, plan};
 
+use crate::output::Decimals;
 use crate::{Failure, bad_input, emit};
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -32,7 +35,7 @@ enum OptimizerArg {
     Exact,
 }
 
-#[derive(Clone, Copy, ValueEnum)]
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
 enum InertiaArg {
     /// ω = --w (the paper's ω1 = 0.28).
     Constant,
@@ -51,7 +54,9 @@ enum FactorsArg {
 }
 
 /// Plan a path: Dijkstra on the network graph, then optimize the corridor.
-/// Defaults are the paper's settings.
+/// Defaults are the paper's settings. A flag the chosen optimizer would ignore is refused
+/// (exit 2). The text output rounds coordinates and merges waypoints closer than 10⁻⁶ of
+/// the map's diagonal; --json merges the same waypoints but keeps full f64 precision.
 #[derive(clap::Args)]
 pub(crate) struct Args {
     /// The map file (TOML).
@@ -95,7 +100,7 @@ pub(crate) struct Args {
     /// Also compute the global shortest path (always done with --corridor global).
     #[arg(long)]
     global: bool,
-    /// Print the result as JSON on stdout.
+    /// Print the result as JSON on stdout (coordinates with full f64 precision).
     #[arg(long)]
     json: bool,
     /// Draw map, links, Dijkstra path (dashed), result (solid) and global path into FILE
@@ -148,7 +153,81 @@ impl Args {
     }
 }
 
-pub(crate) fn run(args: Args) -> Result<(), Failure> {
+/// The arguments of each optimizer's own settings, by clap id, flag and what they are for.
+const SEED: &[&str] = &["seed", "particles", "iterations"];
+const SWARM: &[&str] = &[
+    "c1",
+    "c2",
+    "inertia",
+    "random_factors",
+    "w",
+    "w_min",
+    "w_max",
+];
+
+/// Refuses flags the user gave that the chosen optimizer (or inertia) would ignore;
+/// defaults are never refused.
+fn refuse_ignored_flags(args: &Args, given: &ArgMatches) -> Result<(), Failure> {
+    let was_given = |id: &&str| given.value_source(id) == Some(ValueSource::CommandLine);
+    let given_of = |ids: &[&'static str]| -> Vec<&'static str> {
+        ids.iter().copied().filter(|id| was_given(id)).collect()
+    };
+    let (ignored, why) = match args.optimizer {
+        OptimizerArg::Exact => (
+            given_of(&[SEED, SWARM].concat()),
+            "with --optimizer exact (the exact optimum is deterministic and has no settings)"
+                .to_owned(),
+        ),
+        OptimizerArg::Acs => (
+            given_of(SWARM),
+            "with --optimizer acs (they are the particle swarm's settings)".to_owned(),
+        ),
+        OptimizerArg::Rcpso | OptimizerArg::Pso => match args.inertia {
+            InertiaArg::Constant => (
+                given_of(&["w_min", "w_max"]),
+                format!(
+                    "with --inertia constant ({}--w-min and --w-max bound the linear and \
+                     exponential schedules; constant inertia is --w)",
+                    if was_given(&"inertia") {
+                        ""
+                    } else {
+                        "the default; "
+                    }
+                ),
+            ),
+            InertiaArg::Linear | InertiaArg::Exponential => (
+                given_of(&["w"]),
+                format!(
+                    "with --inertia {} (its ω runs between --w-min and --w-max; --w is the \
+                     constant inertia)",
+                    if args.inertia == InertiaArg::Linear {
+                        "linear"
+                    } else {
+                        "exponential"
+                    }
+                ),
+            ),
+        },
+    };
+    if ignored.is_empty() {
+        return Ok(());
+    }
+    let flags: Vec<String> = ignored
+        .iter()
+        .map(|id| format!("--{}", id.replace('_', "-")))
+        .collect();
+    let verb = if flags.len() == 1 { "does" } else { "do" };
+    Err(bad_input(anyhow::anyhow!(
+        "{} {verb} nothing {why}",
+        flags.join(", ")
+    )))
+}
+
+pub(crate) fn run(args: Args, given: &ArgMatches) -> Result<(), Failure> {
+    refuse_ignored_flags(&args, given)?;
+    if let Some(svg) = &args.svg {
+        super::refuse_overwriting_inputs(svg, &[&args.map])?;
+    }
     let map = super::load_map(&args.map)?;
     let d = super::decompose(&map, &args.map)?;
     let record = plan(&map, &d, &args.settings()).map_err(|e| match e {
@@ -159,22 +238,27 @@ pub(crate) fn run(args: Args) -> Result<(), Failure> {
         _ => Failure::Internal(e.into()),
     })?;
     if let Some(svg) = &args.svg {
-        super::write_file(svg, &figure(&map, &d, &record))?;
+        let what = format!(
+            "Fig. 4: the map, its links, the Dijkstra path dashed, {} solid{}",
+            record.optimizer.label(),
+            if record.global.is_some() {
+                ", the global optimum"
+            } else {
+                ""
+            }
+        );
+        super::write_file(svg, &figure(&map, &d, &record), &what)?;
     }
     if args.json {
         let mut text = serde_json::to_string(&record)?;
         text.push('\n');
         emit(&text)
     } else {
-        emit(&summary(&record)?)
+        emit(&summary(&record, &Decimals::new(&map.bounds))?)
     }
 }
 
-fn figure(
-    map: &rcpso_plan::geometry::Map,
-    d: &rcpso_plan::geometry::Decomposition,
-    r: &PlanRecord,
-) -> String {
+fn figure(map: &Map, d: &Decomposition, r: &PlanRecord) -> String {
     let name = map.name.as_deref().unwrap_or("map");
     let mut f = MapFigure::new(d, map.start, map.goal)
         .title(format!(
@@ -194,7 +278,7 @@ fn figure(
     f.to_svg()
 }
 
-fn summary(r: &PlanRecord) -> Result<String, std::fmt::Error> {
+fn summary(r: &PlanRecord, n: &Decimals) -> Result<String, std::fmt::Error> {
     let mut s = String::new();
     writeln!(s, "{}", r.map.as_deref().unwrap_or("map"))?;
     writeln!(
@@ -215,6 +299,15 @@ fn summary(r: &PlanRecord) -> Result<String, std::fmt::Error> {
     )?;
     let p: Vec<String> = r.result.p.iter().map(|p| format!("{p:.5}")).collect();
     writeln!(s, "  p:          {}", p.join(" "))?;
+    writeln!(
+        s,
+        "  path:       {:.4} through {} waypoints",
+        r.result.length,
+        r.result.points.len()
+    )?;
+    for &q in &r.result.points {
+        writeln!(s, "    {}", n.point(q))?;
+    }
     if let Some(g) = &r.global {
         writeln!(s, "  global:     {:.4}", g.length)?;
     }
