@@ -257,23 +257,6 @@ fn plan_is_deterministic_for_a_seed() {
 }
 
 #[test]
-fn plan_global_corridor_reaches_the_global_optimum() {
-    let o = rcpso(&[
-        "plan",
-        "maps/paper.toml",
-        "--corridor",
-        "global",
-        "--optimizer",
-        "exact",
-        "--json",
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    let length = v["result"]["length"].as_f64().unwrap();
-    assert!((length - 437.7698).abs() < 5e-4, "{length}");
-}
-
-#[test]
 fn plan_unreachable_goal_exits_2() {
     // A goal boxed in by a ring of four obstacles that touch: they merge and the hole is
     // filled, so the goal is inside an obstacle; a goal in a pocket that the walls close
@@ -334,5 +317,311 @@ fn plan_without_obstacles_is_the_straight_segment() {
             "{optimizer}: {length}"
         );
         assert_eq!(v["result"]["points"].as_array().unwrap().len(), 2);
+    }
+}
+
+#[test]
+fn plan_text_lists_the_waypoints_rounded() {
+    let o = plan_on_paper(&["--optimizer", "exact"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(
+        out.contains("  path:       439.0011 through 11 waypoints\n"),
+        "{out}"
+    );
+    let waypoints: Vec<&str> = out
+        .lines()
+        .skip_while(|l| !l.starts_with("  path:"))
+        .skip(1)
+        .take_while(|l| l.starts_with("    ("))
+        .map(str::trim)
+        .collect();
+    assert_eq!(waypoints.len(), 11, "{out}");
+    assert_eq!(waypoints[0], "(15, 335)");
+    assert_eq!(waypoints[1], "(86.61819, 293.415244)");
+    assert_eq!(waypoints[4], "(170, 245)");
+    assert_eq!(waypoints[10], "(315, 35)");
+}
+
+/// Decimals of the longest number in `text`.
+fn most_decimals(text: &str) -> usize {
+    text.split(|c: char| !(c.is_ascii_digit() || c == '.'))
+        .filter_map(|n| n.split_once('.').map(|(_, d)| d.len()))
+        .max()
+        .unwrap_or(0)
+}
+
+#[test]
+fn text_output_rounds_coordinates_and_json_keeps_every_bit() {
+    // The paper's map is 360 wide: within 1e-9 of its diagonal, 6 decimals at most.
+    for map in ["maps/paper.toml", "maps/concave.toml", "maps/merge.toml"] {
+        for cmd in ["check", "maklink"] {
+            let o = rcpso(&[cmd, map]);
+            assert!(o.status.success(), "{cmd} {map}: {}", stderr(&o));
+            let out = stdout(&o);
+            assert!(most_decimals(&out) <= 7, "{cmd} {map}: {out}");
+        }
+    }
+    // JSON: the same waypoint as the text's "(86.61819, 293.415244)", every bit of it.
+    let o = plan_on_paper(&["--optimizer", "exact", "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let [x, y]: [f64; 2] = serde_json::from_value(v["result"]["points"][1].clone()).unwrap();
+    assert_eq!(format!("{x:.5} {y:.6}"), "86.61819 293.415244");
+    assert!(most_decimals(&x.to_string()) > 10 && most_decimals(&y.to_string()) > 10);
+}
+
+/// `rcpso plan maps/paper.toml ARGS`.
+fn plan_on_paper(args: &[&str]) -> Output {
+    let mut all = vec!["plan", "maps/paper.toml"];
+    all.extend_from_slice(args);
+    rcpso(&all)
+}
+
+fn distance(a: [f64; 2], b: [f64; 2]) -> f64 {
+    (b[0] - a[0]).hypot(b[1] - a[1])
+}
+
+#[test]
+fn plan_global_corridor_reaches_the_global_optimum_with_merged_waypoints() {
+    // The global corridor's optimum passes a link end shared by two consecutive links
+    // (66, 288): one waypoint, not two, in the JSON and the text.
+    let global = ["--corridor", "global", "--optimizer", "exact"];
+    let o = plan_on_paper(&[&global[..], &["--json"]].concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let length = v["result"]["length"].as_f64().unwrap();
+    assert!((length - 437.7698).abs() < 5e-4, "{length}");
+    let p = v["result"]["p"].as_array().unwrap().len();
+    let points: Vec<[f64; 2]> = serde_json::from_value(v["result"]["points"].clone()).unwrap();
+    assert_eq!(points.len(), p + 1, "one of p + 2 points merged");
+    assert_eq!(points[0], [15.0, 335.0]);
+    assert_eq!(points[points.len() - 1], [315.0, 35.0]);
+    let tolerance = 1e-6 * 360f64.hypot(360.0);
+    for w in points.windows(2) {
+        assert!(distance(w[0], w[1]) > tolerance, "{w:?}");
+    }
+    // The length stays the exact one at p, within 2 x tolerance of the polyline's.
+    let polyline: f64 = points.windows(2).map(|w| distance(w[0], w[1])).sum();
+    assert!(
+        (length - polyline).abs() <= 2.0 * tolerance,
+        "{length} {polyline}"
+    );
+    let out = stdout(&plan_on_paper(&global));
+    assert!(out.contains("through 9 waypoints"), "{out}");
+    assert_eq!(out.matches("(66, 288)").count(), 1, "{out}");
+}
+
+#[test]
+fn help_points_to_the_map_format() {
+    for args in [
+        &["--help"][..],
+        &["check", "--help"],
+        &["maklink", "--help"],
+        &["plan", "--help"],
+    ] {
+        let o = rcpso(args);
+        assert!(o.status.success(), "{args:?}");
+        let out = stdout(&o);
+        assert!(out.contains("\"Map files\" section"), "{args:?}: {out}");
+        assert!(out.contains("maps/paper.toml"), "{args:?}: {out}");
+    }
+}
+
+#[test]
+fn svg_never_overwrites_the_map() {
+    let original = std::fs::read_to_string(workspace().join("maps/paper.toml")).unwrap();
+    let map = temp_map("overwrite.toml", &original);
+    let dir = map.parent().unwrap().to_owned();
+    let link = dir.join("overwrite-link.toml");
+    let _ = std::fs::remove_file(&link);
+    std::os::unix::fs::symlink(&map, &link).unwrap();
+    let roundabout = dir
+        .join("..")
+        .join(dir.file_name().unwrap())
+        .join("overwrite.toml");
+    for cmd in ["maklink", "plan"] {
+        for svg in [&map, &link, &roundabout] {
+            let o = rcpso(&[cmd, map.to_str().unwrap(), "--svg", svg.to_str().unwrap()]);
+            assert_eq!(o.status.code(), Some(2), "{cmd} --svg {}", svg.display());
+            let err = stderr(&o);
+            assert!(err.contains("refusing to write"), "{err}");
+            assert!(err.contains("input file"), "{err}");
+            assert_eq!(std::fs::read_to_string(&map).unwrap(), original);
+        }
+    }
+    // A new file is written, and said so.
+    let svg = dir.join("written.svg");
+    let _ = std::fs::remove_file(&svg);
+    let o = rcpso(&[
+        "plan",
+        map.to_str().unwrap(),
+        "--svg",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let err = stderr(&o);
+    assert!(
+        err.contains(&format!("rcpso: wrote {} (Fig. 4: ", svg.display())),
+        "{err}"
+    );
+    assert!(std::fs::read_to_string(&svg).unwrap().starts_with("<svg"));
+    // An existing output that is not an input is overwritten.
+    let o = rcpso(&[
+        "maklink",
+        map.to_str().unwrap(),
+        "--svg",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("(Fig. 1: "));
+}
+
+/// `rcpso plan maps/paper.toml ARGS --json`: its exit status and stderr.
+fn plan_with(args: &[&str]) -> (Option<i32>, String) {
+    let o = plan_on_paper(&[&["--json"], args].concat());
+    (o.status.code(), stderr(&o))
+}
+
+#[test]
+fn flags_the_optimizer_ignores_are_refused() {
+    let refused: &[(&[&str], &str)] = &[
+        (
+            &["--optimizer", "exact", "--seed", "4", "--iterations", "5"],
+            "--seed, --iterations do nothing with --optimizer exact (the exact optimum is deterministic",
+        ),
+        (
+            &["--optimizer", "exact", "--particles", "9"],
+            "--particles does nothing with --optimizer exact",
+        ),
+        (
+            &["--optimizer", "exact", "--c1", "0.3", "--inertia", "linear"],
+            "--c1, --inertia do nothing with --optimizer exact",
+        ),
+        (
+            &["--optimizer", "exact", "--seed", "0"],
+            "--seed does nothing with --optimizer exact",
+        ),
+        (
+            &["--optimizer", "acs", "--c1", "1", "--c2", "1", "--w", "0.5"],
+            "--c1, --c2, --w do nothing with --optimizer acs",
+        ),
+        (
+            &[
+                "--optimizer",
+                "acs",
+                "--inertia",
+                "constant",
+                "--random-factors",
+                "per-coordinate",
+            ],
+            "--inertia, --random-factors do nothing with --optimizer acs",
+        ),
+        (
+            &["--optimizer", "acs", "--w-min", "0.1", "--w-max", "0.9"],
+            "--w-min, --w-max do nothing with --optimizer acs",
+        ),
+        (
+            &["--w-min", "0.1"],
+            "--w-min does nothing with --inertia constant (the default;",
+        ),
+        (
+            &[
+                "--optimizer",
+                "pso",
+                "--inertia",
+                "constant",
+                "--w-max",
+                "0.9",
+            ],
+            "--w-max does nothing with --inertia constant (--w-min",
+        ),
+        (
+            &["--inertia", "linear", "--w", "0.3"],
+            "--w does nothing with --inertia linear",
+        ),
+        (
+            &["--inertia", "exponential", "--w", "0.3", "--w-min", "0.2"],
+            "--w does nothing with --inertia exponential",
+        ),
+    ];
+    for (args, message) in refused {
+        let (code, err) = plan_with(args);
+        assert_eq!(code, Some(2), "{args:?}: {err}");
+        assert!(err.contains(message), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn flags_the_optimizer_uses_are_accepted() {
+    let accepted: &[&[&str]] = &[
+        &["--optimizer", "exact"],
+        &["--optimizer", "exact", "--global", "--corridor", "global"],
+        &[
+            "--optimizer",
+            "acs",
+            "--seed",
+            "4",
+            "--iterations",
+            "5",
+            "--particles",
+            "3",
+        ],
+        &[
+            "--optimizer",
+            "pso",
+            "--seed",
+            "1",
+            "--iterations",
+            "5",
+            "--c1",
+            "0.5",
+            "--c2",
+            "0.5",
+        ],
+        &["--iterations", "5", "--w", "0.3", "--inertia", "constant"],
+        &["--iterations", "5", "--random-factors", "per-coordinate"],
+        &[
+            "--iterations",
+            "5",
+            "--inertia",
+            "linear",
+            "--w-min",
+            "0.2",
+            "--w-max",
+            "0.8",
+        ],
+        &[
+            "--iterations",
+            "5",
+            "--inertia",
+            "exponential",
+            "--w-max",
+            "0.8",
+        ],
+    ];
+    for args in accepted {
+        let (code, err) = plan_with(args);
+        assert_eq!(code, Some(0), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn the_svg_is_well_formed_xml_whatever_the_map_is_called() {
+    let text = std::fs::read_to_string(workspace().join("maps/paper.toml"))
+        .unwrap()
+        .replace("name = \"paper\"", "name = \"a\\u0001b\\u001f<&>\"");
+    let map = temp_map("strange-name.toml", &text);
+    for cmd in ["maklink", "plan"] {
+        let svg = map.with_file_name(format!("strange-{cmd}.svg"));
+        let o = rcpso(&[cmd, map.to_str().unwrap(), "--svg", svg.to_str().unwrap()]);
+        assert!(o.status.success(), "{cmd}: {}", stderr(&o));
+        let text = std::fs::read_to_string(&svg).unwrap();
+        let doc = roxmltree::Document::parse(&text).unwrap();
+        let title = doc
+            .descendants()
+            .find(|n| n.has_tag_name("text"))
+            .and_then(|n| n.text())
+            .unwrap();
+        assert!(title.starts_with("ab<&>: "), "{cmd}: {title}");
     }
 }
