@@ -32,11 +32,25 @@ enum Command {
     #[command(after_help = MAP_HELP)]
     Check(cmd::check::Args),
     /// Build the MAKLINK decomposition of a map.
+    ///
+    /// The text output rounds coordinates to the shortest decimals within 10⁻⁹ of the
+    /// map's diagonal; --json keeps their full f64 precision.
     #[command(after_help = MAP_HELP)]
     Maklink(cmd::maklink::Args),
     /// Print a random valid map (TOML) on stdout.
     Generate(cmd::generate::Args),
     /// Plan a path: Dijkstra on the network graph, then optimize the corridor.
+    ///
+    /// Defaults are the paper's settings. A flag that the chosen optimizer (or inertia)
+    /// would ignore is refused (exit 2), so that a run never silently differs from what
+    /// its command line says.
+    ///
+    /// The path is given by its waypoints: consecutive ones at most 10⁻⁶ of the map's
+    /// diagonal apart (where the path passes a link end shared by two links) are merged, in the
+    /// text and in --json; the length printed is the exact one at p, within 2 × that
+    /// tolerance per merged waypoint of the polyline's. The text output rounds
+    /// coordinates to the shortest decimals within 10⁻⁹ of the map's diagonal; --json
+    /// keeps their full f64 precision.
     #[command(after_help = MAP_HELP)]
     Plan(cmd::plan::Args),
 }

@@ -24,7 +24,7 @@ pub struct PathRecord {
     /// The corridor's links, in path order.
     pub links: Vec<LinkRecord>,
     /// The path, from start to goal. From [`plan`](crate::plan()), consecutive points
-    /// closer than [`merge_tolerance`] are merged (see [`merge_close_points`]).
+    /// at most [`merge_tolerance`] apart are merged (see [`merge_close_points`]).
     pub points: Vec<Point>,
 }
 
@@ -50,7 +50,7 @@ pub struct ResultRecord {
     /// The parameter on each link of the corridor.
     pub p: Vec<f64>,
     /// The path, from start to goal: the waypoints. From [`plan`](crate::plan()),
-    /// consecutive points closer than [`merge_tolerance`] of the map are merged into one
+    /// consecutive points at most [`merge_tolerance`] of the map apart are merged into one
     /// (where `p` puts the path at a link end shared with the next link, or 10⁻⁴ beside
     /// it), so the polyline through them differs from `length` by at most 2 × tolerance
     /// per merged point; from [`optimize`](crate::optimize()), one point per link plus

@@ -53,10 +53,7 @@ enum FactorsArg {
     PerCoordinate,
 }
 
-/// Plan a path: Dijkstra on the network graph, then optimize the corridor.
-/// Defaults are the paper's settings. A flag the chosen optimizer would ignore is refused
-/// (exit 2). The text output rounds coordinates and merges waypoints closer than 10⁻⁶ of
-/// the map's diagonal; --json merges the same waypoints but keeps full f64 precision.
+/// The arguments of `rcpso plan` (its help is the `Plan` command's, in main.rs).
 #[derive(clap::Args)]
 pub(crate) struct Args {
     /// The map file (TOML).
@@ -153,8 +150,9 @@ impl Args {
     }
 }
 
-/// The arguments of each optimizer's own settings, by clap id, flag and what they are for.
+/// The clap ids (field names) of the settings every stochastic optimizer takes.
 const SEED: &[&str] = &["seed", "particles", "iterations"];
+/// The clap ids of the particle swarm's own settings.
 const SWARM: &[&str] = &[
     "c1",
     "c2",
