@@ -29,7 +29,8 @@
 //! which covers the `f64` rounding of the construction. The result contains the exact
 //! `P ⊕ D`.
 
-use crate::map::overlay::{self, UnionError};
+use crate::map::overlay;
+use crate::map::union::{UnionError, union};
 use crate::predicates::{Orientation, orient};
 use crate::{Point, Polygon, Vector};
 
@@ -132,7 +133,7 @@ pub fn grow(polygon: &Polygon, r: f64, options: &GrowOptions) -> Result<Grown, G
     let ring = raw_offset_ring(v, r_eff, options.segments());
     // A pinch (the grown boundary touching itself at a point) gets a tiny square.
     let bridge = 256.0 * overlay::grid_step(&region);
-    let u = overlay::union(&[ring], Some(bridge))?;
+    let u = union(&[ring], bridge, &[])?;
     let filled_holes = u.holes.into_iter().map(Polygon::new).collect();
     Ok(Grown {
         polygon: Polygon::new(u.outer),

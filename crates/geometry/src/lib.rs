@@ -25,8 +25,8 @@ pub mod predicates;
 
 pub use maklink::{Cell, Decomposition, Link, LinkEnd, LinkKind, Wall};
 pub use map::{
-    LoadedMap, Map, MapError, MapErrorKind, MapOptions, MapSpec, Note, NoteKind, Obstacle,
-    PinnedLink,
+    LoadedMap, Map, MapError, MapErrorKind, MapOptions, MapSpec, MergeError, Note, NoteKind,
+    Obstacle, PinnedLink,
 };
 pub use polygon::{Bounds, Polygon};
 

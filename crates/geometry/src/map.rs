@@ -60,12 +60,15 @@ mod note;
 pub(crate) mod overlay;
 mod parse;
 pub(crate) mod ring;
+pub(crate) mod union;
 mod validate;
 
 use serde::{Deserialize, Serialize};
 
 pub use self::error::{Endpoint, MapError, MapErrorKind, Place};
+pub use self::merge::MergeError;
 pub use self::note::{Note, NoteKind};
+pub use self::union::UnionError;
 use crate::grow::GrowOptions;
 use crate::{Bounds, Point, Polygon};
 

@@ -3,8 +3,8 @@
 
 use std::fmt;
 
-use super::MAX_COORDINATE;
-use super::display::{List, Sources, Xy, place};
+use super::display::{Sources, Xy, place};
+use super::{MAX_COORDINATE, MergeError};
 use crate::Point;
 use crate::maklink::PinnedLinkProblem;
 
@@ -252,13 +252,8 @@ pub enum MapErrorKind {
         reason: String,
     },
     /// Merging obstacles failed (should not happen).
-    #[error("merging obstacles {} failed: {reason}", List(.sources))]
-    MergeFailed {
-        /// The obstacles' indices in the file.
-        sources: Vec<usize>,
-        /// What went wrong.
-        reason: String,
-    },
+    #[error("{0}")]
+    MergeFailed(MergeError),
 }
 
 fn xy(p: &Point) -> Xy {

@@ -1,16 +1,21 @@
 //! Merging obstacles that overlap or touch.
 //!
-//! Contacts come from [`ring::contacts`] (bounding boxes in an R-tree, exact segment
-//! tests). Each group of obstacles that meet goes through one union
-//! ([`overlay::union`]), with a small square laid over every boundary contact point
-//! first so that obstacles that merely touch or barely cross come out as one simple
-//! polygon. A union can grow by those squares' size and by the library's grid, so
+//! This module decides which obstacles meet; [`union`] makes one polygon of
+//! each group. Contacts come from [`contacts`] (bounding boxes in an R-tree, exact
+//! segment tests). Each group of obstacles that meet goes through one [`union`], which
+//! lays a small square over the group's contact points where needed, so that obstacles
+//! that merely touch or barely cross come out as one simple polygon. A union can grow by those squares' size and by the library's grid, so
 //! contacts are sought again among the results until none is left; obstacles that meet
 //! nothing are never touched.
 
-use super::overlay::{self, rings_bounds};
+use super::display::List;
+use super::overlay::{grid_step, rings_bounds};
 use super::ring::contacts;
+use super::union::{UnionError, union};
 use crate::{Point, Polygon};
+
+/// How many times contacts are sought again among the merged obstacles.
+const ROUNDS: usize = 16;
 
 /// An obstacle on its way through the merge.
 #[derive(Clone, Debug)]
@@ -23,8 +28,39 @@ pub(crate) struct Piece {
     pub(crate) holes: Vec<Polygon>,
 }
 
-/// A group that could not be merged: its sources and why.
-pub(crate) type MergeFailure = (Vec<usize>, String);
+/// Why obstacles that meet could not be merged (should not happen).
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum MergeError {
+    /// The union of a group of obstacles did not come out as one simple polygon.
+    #[error("merging obstacles {} failed: {problem}", List(.sources))]
+    Union {
+        /// The group's obstacles (file indices, sorted).
+        sources: Vec<usize>,
+        /// What went wrong.
+        problem: UnionError,
+    },
+    /// Merged obstacles still met other obstacles after every round.
+    #[error(
+        "merging obstacles {} failed: they still met after {rounds} rounds of merging",
+        List(.sources)
+    )]
+    Unsettled {
+        /// The obstacles still being merged (file indices).
+        sources: Vec<usize>,
+        /// How many rounds were made.
+        rounds: usize,
+    },
+}
+
+impl MergeError {
+    /// The obstacles concerned (file indices).
+    pub fn sources(&self) -> &[usize] {
+        match self {
+            MergeError::Union { sources, .. } | MergeError::Unsettled { sources, .. } => sources,
+        }
+    }
+}
 
 /// Union-find over `n` elements.
 pub(crate) struct Groups {
@@ -58,24 +94,14 @@ impl Groups {
 /// boolean library for this group (well above its snapping radius).
 fn bridge_size(rings: &[Vec<Point>]) -> f64 {
     match rings_bounds(rings.iter().map(Vec::as_slice)) {
-        Some(b) => 256.0 * overlay::grid_step(&b).max(f64::MIN_POSITIVE),
+        Some(b) => 256.0 * grid_step(&b).max(f64::MIN_POSITIVE),
         None => 0.0,
     }
 }
 
-/// A square of half-size `s` around `q`, counter-clockwise.
-pub(crate) fn square(q: Point, s: f64) -> Vec<Point> {
-    vec![
-        Point::new(q.x - s, q.y - s),
-        Point::new(q.x + s, q.y - s),
-        Point::new(q.x + s, q.y + s),
-        Point::new(q.x - s, q.y + s),
-    ]
-}
-
 /// Merges pieces until no two meet. The result is ordered by first source.
-pub(crate) fn merge(mut pieces: Vec<Piece>) -> Result<Vec<Piece>, MergeFailure> {
-    for _round in 0..16 {
+pub(crate) fn merge(mut pieces: Vec<Piece>) -> Result<Vec<Piece>, MergeError> {
+    for _round in 0..ROUNDS {
         let polys: Vec<&Polygon> = pieces.iter().map(|p| &p.polygon).collect();
         let found = contacts(&polys, true);
         if found.is_empty() {
@@ -117,22 +143,15 @@ pub(crate) fn merge(mut pieces: Vec<Piece>) -> Result<Vec<Piece>, MergeFailure> 
                 .collect();
             sources.sort_unstable();
             sources.dedup();
-            let mut rings: Vec<Vec<Point>> = parts
+            let rings: Vec<Vec<Point>> = parts
                 .iter()
                 .map(|p| p.polygon.vertices().to_vec())
                 .collect();
             let s = bridge_size(&rings);
-            // First the plain union (squares only over pinch points); if the grid
-            // pulled apart pieces that barely meet, squares over every contact point.
-            let u = match overlay::union(&rings, Some(s)) {
-                Ok(u) => u,
-                Err(_) => {
-                    for q in &points[root] {
-                        rings.push(square(*q, s));
-                    }
-                    overlay::union(&rings, Some(s)).map_err(|e| (sources.clone(), e.to_string()))?
-                }
-            };
+            let u = union(&rings, s, &points[root]).map_err(|problem| MergeError::Union {
+                sources: sources.clone(),
+                problem,
+            })?;
             let mut holes: Vec<Polygon> = parts.into_iter().flat_map(|p| p.holes).collect();
             holes.extend(u.holes.into_iter().map(Polygon::new));
             next.push(Piece {
@@ -147,10 +166,10 @@ pub(crate) fn merge(mut pieces: Vec<Piece>) -> Result<Vec<Piece>, MergeFailure> 
         .iter()
         .flat_map(|p| p.sources.iter().copied())
         .collect();
-    Err((
+    Err(MergeError::Unsettled {
         sources,
-        "obstacles kept meeting after 16 rounds of merging".to_string(),
-    ))
+        rounds: ROUNDS,
+    })
 }
 
 /// Whether the polygons form one connected group by contact.

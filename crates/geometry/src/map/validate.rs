@@ -250,9 +250,9 @@ pub(crate) fn validate(
     }
 
     // Merging.
-    let merged = merge::merge(pieces).map_err(|(sources, reason)| {
-        let line = sources.first().and_then(|&o| lines.obstacle(o));
-        cx.err(line, MapErrorKind::MergeFailed { sources, reason })
+    let merged = merge::merge(pieces).map_err(|e| {
+        let line = e.sources().first().and_then(|&o| lines.obstacle(o));
+        cx.err(line, MapErrorKind::MergeFailed(e))
     })?;
     for piece in &merged {
         let first = piece.sources.first().copied().unwrap_or(0);
