@@ -62,6 +62,7 @@ impl Default for GenerateOptions {
 
 /// Options that [`generate`] refuses.
 #[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum GenerateError {
     /// `size` is not a finite number from [`MIN_SIZE`] to [`MAX_COORDINATE`].
     #[error("size {0} must be finite, at least {MIN_SIZE:e} and at most {MAX_COORDINATE:e}")]

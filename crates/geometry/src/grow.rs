@@ -31,6 +31,7 @@
 
 use crate::map::overlay;
 use crate::map::union::{UnionError, union};
+use crate::polygon::PolygonError;
 use crate::predicates::{Orientation, orient};
 use crate::{Point, Polygon, Vector};
 
@@ -79,6 +80,14 @@ pub struct GrowError {
     pub reason: String,
 }
 
+impl From<PolygonError> for GrowError {
+    fn from(e: PolygonError) -> Self {
+        GrowError {
+            reason: format!("the grown boundary is not a valid polygon: {e}"),
+        }
+    }
+}
+
 impl From<UnionError> for GrowError {
     fn from(e: UnionError) -> Self {
         GrowError {
@@ -115,7 +124,7 @@ pub fn grow(polygon: &Polygon, r: f64, options: &GrowOptions) -> Result<Grown, G
     let r_round = r * (1.0 + 1e-12) + 1e-12 * (scale + r);
     if polygon.is_convex() {
         return Ok(Grown {
-            polygon: grow_convex(v, r_round, options.segments()),
+            polygon: grow_convex(v, r_round, options.segments())?,
             filled_holes: Vec::new(),
         });
     }
@@ -134,9 +143,13 @@ pub fn grow(polygon: &Polygon, r: f64, options: &GrowOptions) -> Result<Grown, G
     // A pinch (the grown boundary touching itself at a point) gets a tiny square.
     let bridge = 256.0 * overlay::grid_step(&region);
     let u = union(&[ring], bridge, &[])?;
-    let filled_holes = u.holes.into_iter().map(Polygon::new).collect();
+    let filled_holes = u
+        .holes
+        .into_iter()
+        .map(Polygon::new)
+        .collect::<Result<_, _>>()?;
     Ok(Grown {
-        polygon: Polygon::new(u.outer),
+        polygon: Polygon::new(u.outer)?,
         filled_holes,
     })
 }
@@ -169,7 +182,7 @@ fn fan(v: Point, n0: Vector, n1: Vector, r: f64, segments: usize, out: &mut Vec<
 
 /// The offset polygon of a strictly convex counter-clockwise ring: the convex hull of
 /// the fans' vertices at every vertex.
-fn grow_convex(v: &[Point], r: f64, segments: usize) -> Polygon {
+fn grow_convex(v: &[Point], r: f64, segments: usize) -> Result<Polygon, PolygonError> {
     let n = v.len();
     let mut pts = Vec::with_capacity(n * 2);
     for i in 0..n {
@@ -257,14 +270,14 @@ mod tests {
 
     #[test]
     fn zero_radius_is_identity() {
-        let sq = Polygon::new(vec![p(0.0, 0.0), p(1.0, 0.0), p(1.0, 1.0), p(0.0, 1.0)]);
+        let sq = Polygon::new(vec![p(0.0, 0.0), p(1.0, 0.0), p(1.0, 1.0), p(0.0, 1.0)]).unwrap();
         let g = grow(&sq, 0.0, &GrowOptions::default()).unwrap();
         assert_eq!(g.polygon, sq);
     }
 
     #[test]
     fn square_grows_with_rounded_corners() {
-        let sq = Polygon::new(vec![p(0.0, 0.0), p(2.0, 0.0), p(2.0, 2.0), p(0.0, 2.0)]);
+        let sq = Polygon::new(vec![p(0.0, 0.0), p(2.0, 0.0), p(2.0, 2.0), p(0.0, 2.0)]).unwrap();
         let g = grow(&sq, 1.0, &GrowOptions { arc_segments: 4 }).unwrap();
         // Each right-angle corner gets ceil(4 · 1/2) = 2 vertices.
         assert_eq!(g.polygon.len(), 8);
@@ -285,7 +298,8 @@ mod tests {
             p(1.0, 1.0),
             p(1.0, 4.0),
             p(0.0, 4.0),
-        ]);
+        ])
+        .unwrap();
         let g = grow(&l, 0.5, &GrowOptions::default()).unwrap();
         assert!(!g.polygon.is_convex());
         assert!(g.filled_holes.is_empty());
@@ -307,7 +321,8 @@ mod tests {
             p(1.25, 1.0),
             p(1.25, 3.0),
             p(0.0, 3.0),
-        ]);
+        ])
+        .unwrap();
         let g = grow(&u, 0.3, &GrowOptions::default()).unwrap();
         assert_eq!(g.polygon.locate(p(1.5, 2.0)), Location::Inside);
     }

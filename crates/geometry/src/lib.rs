@@ -28,7 +28,7 @@ pub use map::{
     LoadedMap, Map, MapError, MapErrorKind, MapOptions, MapSpec, MergeError, Note, NoteKind,
     Obstacle, PinnedLink,
 };
-pub use polygon::{Bounds, Polygon};
+pub use polygon::{Bounds, Polygon, PolygonError};
 
 /// A point in the plane, in map units (the paper's metres).
 pub type Point = nalgebra::Point2<f64>;

@@ -63,15 +63,60 @@ pub enum Location {
     Outside,
 }
 
-/// A simple polygon with its vertices in counter-clockwise order.
+/// Why a vertex list is not a [`Polygon`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum PolygonError {
+    /// Fewer than three vertices.
+    #[error("a polygon needs at least 3 vertices, {count} given")]
+    TooFewVertices {
+        /// How many were given.
+        count: usize,
+    },
+    /// A coordinate is NaN or infinite.
+    #[error("vertex {vertex} is not finite")]
+    NotFinite {
+        /// The vertex's index in the list given.
+        vertex: usize,
+    },
+    /// A vertex equals the next one (the last one's next is the first).
+    #[error("vertex {vertex} is repeated by the next one")]
+    RepeatedVertex {
+        /// The vertex's index in the list given.
+        vertex: usize,
+    },
+    /// The ring has no winding: its vertices are collinear at the lowest (then
+    /// leftmost) one, so the polygon has zero area or turns straight back there.
+    #[error("the vertices are collinear where the ring turns (zero area or a spike)")]
+    Degenerate,
+}
+
+/// A polygon with its vertices in counter-clockwise order.
 ///
-/// Invariants (upheld by every constructor in this crate that returns one for a map):
-/// at least three vertices, no repeated consecutive vertex, positive area. The type
-/// itself only guarantees counter-clockwise order; [`Polygon::new`] reorders a
-/// clockwise input.
+/// Invariants, checked by [`Polygon::new`] (and by deserializing, which goes through
+/// it): at least three vertices, all finite, no vertex equal to the next (cyclically),
+/// and an exact counter-clockwise winding (not collinear at the lowest vertex, so the
+/// polygon is not degenerate). Simplicity (no self-intersection) is not part of the
+/// type: it costs O(n log n) and is the map loader's check; every polygon this crate
+/// builds for a map is simple.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "PolygonParts")]
 pub struct Polygon {
     vertices: Vec<Point>,
+}
+
+/// What a polygon is serialized as, before the checks of [`Polygon::new`].
+#[derive(Deserialize)]
+struct PolygonParts {
+    vertices: Vec<Point>,
+}
+
+impl TryFrom<PolygonParts> for Polygon {
+    type Error = PolygonError;
+
+    fn try_from(parts: PolygonParts) -> Result<Self, Self::Error> {
+        Polygon::new(parts.vertices)
+    }
 }
 
 impl Polygon {
@@ -80,11 +125,33 @@ impl Polygon {
     /// The winding is decided exactly, by the orientation at the lowest (then leftmost)
     /// vertex, which is convex in a simple polygon; the shoelace sum can have the wrong
     /// sign for slivers.
-    pub fn new(mut vertices: Vec<Point>) -> Self {
-        if winding(&vertices) == Orientation::Right {
-            vertices.reverse();
+    ///
+    /// # Errors
+    /// A [`PolygonError`] when the [invariants](Polygon) do not hold (the first
+    /// problem found, in the order of [`PolygonError`]'s variants).
+    ///
+    /// # Complexity
+    /// O(n).
+    pub fn new(mut vertices: Vec<Point>) -> Result<Self, PolygonError> {
+        let n = vertices.len();
+        if n < 3 {
+            return Err(PolygonError::TooFewVertices { count: n });
         }
-        Polygon { vertices }
+        if let Some(vertex) = vertices
+            .iter()
+            .position(|p| !(p.x.is_finite() && p.y.is_finite()))
+        {
+            return Err(PolygonError::NotFinite { vertex });
+        }
+        if let Some(vertex) = (0..n).find(|&i| vertices[i] == vertices[(i + 1) % n]) {
+            return Err(PolygonError::RepeatedVertex { vertex });
+        }
+        match winding(&vertices) {
+            Orientation::Left => {}
+            Orientation::Right => vertices.reverse(),
+            Orientation::Collinear => return Err(PolygonError::Degenerate),
+        }
+        Ok(Polygon { vertices })
     }
 
     /// The vertices, counter-clockwise.
@@ -97,12 +164,12 @@ impl Polygon {
         self.vertices.len()
     }
 
-    /// Whether the polygon has no vertices.
+    /// Whether the polygon has no vertices: never (it has at least three).
     pub fn is_empty(&self) -> bool {
         self.vertices.is_empty()
     }
 
-    /// Vertex `i`, with wrap-around.
+    /// Vertex `i`, with wrap-around (`i` modulo the number of vertices, never 0).
     pub fn vertex(&self, i: usize) -> Point {
         self.vertices[i % self.vertices.len()]
     }
@@ -221,6 +288,7 @@ mod tests {
             Point::new(2.0, 2.0),
             Point::new(2.0, 0.0),
         ])
+        .unwrap()
     }
 
     #[test]
@@ -241,7 +309,7 @@ mod tests {
             Point::new(33.94, 273.1),
         ];
         let w = winding(&ring);
-        let p = Polygon::new(ring);
+        let p = Polygon::new(ring).unwrap();
         assert_ne!(w, Orientation::Collinear);
         assert!(p.is_convex(), "a triangle in exact counter-clockwise order");
     }
@@ -265,11 +333,65 @@ mod tests {
             Point::new(1.0, 1.0),
             Point::new(1.0, 2.0),
             Point::new(0.0, 2.0),
-        ]);
+        ])
+        .unwrap();
         assert!(!l.is_convex());
         assert!(!l.is_convex_vertex(3));
         assert!(l.is_convex_vertex(2));
         assert_eq!(l.locate(Point::new(1.5, 1.5)), Location::Outside);
         assert_eq!(l.locate(Point::new(0.5, 1.5)), Location::Inside);
+    }
+
+    #[test]
+    fn invalid_rings_are_refused() {
+        let p = Point::new;
+        assert_eq!(
+            Polygon::new(vec![]),
+            Err(PolygonError::TooFewVertices { count: 0 })
+        );
+        assert_eq!(
+            Polygon::new(vec![p(0.0, 0.0), p(1.0, 0.0)]),
+            Err(PolygonError::TooFewVertices { count: 2 })
+        );
+        assert_eq!(
+            Polygon::new(vec![p(0.0, 0.0), p(1.0, f64::NAN), p(0.0, 1.0)]),
+            Err(PolygonError::NotFinite { vertex: 1 })
+        );
+        assert_eq!(
+            Polygon::new(vec![p(0.0, 0.0), p(1.0, 0.0), p(0.0, f64::INFINITY)]),
+            Err(PolygonError::NotFinite { vertex: 2 })
+        );
+        assert_eq!(
+            Polygon::new(vec![p(0.0, 0.0), p(1.0, 0.0), p(0.0, 1.0), p(0.0, 0.0)]),
+            Err(PolygonError::RepeatedVertex { vertex: 3 })
+        );
+        assert_eq!(
+            Polygon::new(vec![p(0.0, 0.0), p(1.0, 1.0), p(2.0, 2.0)]),
+            Err(PolygonError::Degenerate)
+        );
+        // Both edges at the lowest vertex leave along the same ray.
+        assert_eq!(
+            Polygon::new(vec![p(0.0, 0.0), p(2.0, 0.0), p(1.0, 1.0), p(1.0, 0.0)]),
+            Err(PolygonError::Degenerate)
+        );
+    }
+
+    #[test]
+    fn deserializing_checks_and_reorders() {
+        let clockwise = "vertices = [[0.0, 0.0], [0.0, 2.0], [2.0, 2.0], [2.0, 0.0]]";
+        let sq: Polygon = toml::from_str(clockwise).unwrap();
+        assert_eq!(sq, square());
+        assert!(signed_area(sq.vertices()) > 0.0);
+        for bad in [
+            "vertices = []",
+            "vertices = [[0.0, 0.0], [1.0, 0.0]]",
+            "vertices = [[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]]",
+        ] {
+            let e = toml::from_str::<Polygon>(bad).unwrap_err().to_string();
+            assert!(
+                e.contains("polygon") || e.contains("collinear"),
+                "{bad}: {e}"
+            );
+        }
     }
 }

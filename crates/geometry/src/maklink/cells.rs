@@ -5,6 +5,7 @@ use std::cmp::Ordering;
 use std::collections::HashMap;
 
 use super::{Cell, Link, LinkEnd, Wall};
+use crate::polygon::PolygonError;
 use crate::predicates::{Orientation, orient};
 use crate::{Bounds, Point, Polygon, point_key};
 
@@ -60,7 +61,7 @@ impl Subdivision {
     }
 
     /// Traces every face to the left of free half-edges.
-    fn faces(&self) -> Vec<Cell> {
+    fn faces(&self) -> Result<Vec<Cell>, PolygonError> {
         let mut seen: Vec<Vec<bool>> = self.out.iter().map(|f| vec![false; f.len()]).collect();
         let mut cells = Vec::new();
         for start in 0..self.out.len() {
@@ -94,12 +95,12 @@ impl Subdivision {
                     tail = head;
                 }
                 cells.push(Cell {
-                    polygon: Polygon::new(ring),
+                    polygon: Polygon::new(ring)?,
                     links,
                 });
             }
         }
-        cells
+        Ok(cells)
     }
 }
 
@@ -118,9 +119,16 @@ fn angular_cmp(c: Point, a: Point, b: Point) -> Ordering {
 
 /// The free cells of the subdivision of `bounds` by `obstacles` and `links`.
 ///
+/// # Errors
+/// A face that is not a valid [`Polygon`] (should not happen for a valid subdivision).
+///
 /// # Complexity
 /// O(E log E) for E = vertices + links.
-pub(crate) fn trace_cells(bounds: &Bounds, obstacles: &[Polygon], links: &[Link]) -> Vec<Cell> {
+pub(crate) fn trace_cells(
+    bounds: &Bounds,
+    obstacles: &[Polygon],
+    links: &[Link],
+) -> Result<Vec<Cell>, PolygonError> {
     let mut sub = Subdivision {
         points: Vec::new(),
         by_position: HashMap::new(),

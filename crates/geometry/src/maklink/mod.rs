@@ -34,6 +34,7 @@ mod index;
 
 use serde::{Deserialize, Serialize};
 
+use crate::polygon::PolygonError;
 use crate::{Bounds, Map, PinnedLink, Point, Polygon};
 
 /// What a free link was made from.
@@ -136,6 +137,7 @@ pub struct Decomposition {
 
 /// What is wrong with a pinned link.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
 pub enum PinnedLinkProblem {
     /// An end (0 = `from`, 1 = `to`) is neither an obstacle vertex nor on a wall.
     #[error("its {} end is neither an obstacle vertex nor on a wall", if *end == 0 { "`from`" } else { "`to`" })]
@@ -172,6 +174,7 @@ pub struct PinnedLinkError {
 
 /// Why a decomposition could not be built.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
 pub enum MaklinkError {
     /// A pinned link is invalid.
     #[error(transparent)]
@@ -186,6 +189,13 @@ pub enum MaklinkError {
         obstacle: usize,
         /// The vertex's index in it.
         vertex: usize,
+    },
+    /// A traced cell is not a valid polygon (a bug, or obstacles that break the
+    /// preconditions of [`decompose`]).
+    #[error("a free cell came out degenerate: {problem}")]
+    DegenerateCell {
+        /// What is wrong with its ring.
+        problem: PolygonError,
     },
 }
 
@@ -237,7 +247,8 @@ pub fn decompose(
         return Err(MaklinkError::Unresolved { obstacle, vertex });
     }
     let links = space.links;
-    let cells = cells::trace_cells(bounds, obstacles, &links);
+    let cells = cells::trace_cells(bounds, obstacles, &links)
+        .map_err(|problem| MaklinkError::DegenerateCell { problem })?;
     Ok(Decomposition {
         bounds: *bounds,
         obstacles: obstacles.to_vec(),

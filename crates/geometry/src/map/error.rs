@@ -7,6 +7,7 @@ use super::display::{Sources, Xy, place};
 use super::{MAX_COORDINATE, MergeError};
 use crate::Point;
 use crate::maklink::PinnedLinkProblem;
+use crate::polygon::PolygonError;
 
 /// Which of the map's two points.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -77,6 +78,7 @@ impl fmt::Display for Place {
 
 /// What is wrong with a map.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum MapErrorKind {
     /// The text is not TOML.
     #[error("TOML syntax error: {message}")]
@@ -154,6 +156,15 @@ pub enum MapErrorKind {
         first: (usize, usize),
         /// The second edge.
         second: (usize, usize),
+    },
+    /// A cleaned obstacle ring that [`Polygon::new`](crate::Polygon::new) refuses
+    /// (should not happen: the checks before it are stricter).
+    #[error("obstacle {obstacle}: not a valid polygon: {problem}")]
+    InvalidPolygon {
+        /// The obstacle's index in the file.
+        obstacle: usize,
+        /// What is wrong.
+        problem: PolygonError,
     },
     /// An obstacle (as given, or after growing) reaches outside the bounds.
     #[error(

@@ -12,6 +12,7 @@ use super::display::List;
 use super::overlay::{grid_step, rings_bounds};
 use super::ring::contacts;
 use super::union::{UnionError, union};
+use crate::polygon::PolygonError;
 use crate::{Point, Polygon};
 
 /// How many times contacts are sought again among the merged obstacles.
@@ -40,6 +41,14 @@ pub enum MergeError {
         /// What went wrong.
         problem: UnionError,
     },
+    /// The union's boundary or a hole of it is not a valid polygon.
+    #[error("merging obstacles {} failed: the union is not a valid polygon: {problem}", List(.sources))]
+    Polygon {
+        /// The group's obstacles (file indices, sorted).
+        sources: Vec<usize>,
+        /// What is wrong with it.
+        problem: PolygonError,
+    },
     /// Merged obstacles still met other obstacles after every round.
     #[error(
         "merging obstacles {} failed: they still met after {rounds} rounds of merging",
@@ -57,7 +66,9 @@ impl MergeError {
     /// The obstacles concerned (file indices).
     pub fn sources(&self) -> &[usize] {
         match self {
-            MergeError::Union { sources, .. } | MergeError::Unsettled { sources, .. } => sources,
+            MergeError::Union { sources, .. }
+            | MergeError::Polygon { sources, .. }
+            | MergeError::Unsettled { sources, .. } => sources,
         }
     }
 }
@@ -152,10 +163,16 @@ pub(crate) fn merge(mut pieces: Vec<Piece>) -> Result<Vec<Piece>, MergeError> {
                 sources: sources.clone(),
                 problem,
             })?;
+            let polygon_error = |problem| MergeError::Polygon {
+                sources: sources.clone(),
+                problem,
+            };
             let mut holes: Vec<Polygon> = parts.into_iter().flat_map(|p| p.holes).collect();
-            holes.extend(u.holes.into_iter().map(Polygon::new));
+            for hole in u.holes {
+                holes.push(Polygon::new(hole).map_err(polygon_error)?);
+            }
             next.push(Piece {
-                polygon: Polygon::new(u.outer),
+                polygon: Polygon::new(u.outer).map_err(polygon_error)?,
                 sources,
                 holes,
             });
@@ -195,7 +212,8 @@ mod tests {
                 Point::new(x + s, y),
                 Point::new(x + s, y + s),
                 Point::new(x, y + s),
-            ]),
+            ])
+            .unwrap(),
             sources: vec![source],
             holes: Vec::new(),
         }
@@ -238,7 +256,8 @@ mod tests {
                     Point::new(3.0, 0.0),
                     Point::new(3.0, 1.0),
                     Point::new(0.0, 1.0),
-                ]),
+                ])
+                .unwrap(),
                 sources: vec![0],
                 holes: vec![],
             },
@@ -248,7 +267,8 @@ mod tests {
                     Point::new(3.0, 2.0),
                     Point::new(3.0, 3.0),
                     Point::new(0.0, 3.0),
-                ]),
+                ])
+                .unwrap(),
                 sources: vec![1],
                 holes: vec![],
             },
@@ -258,7 +278,8 @@ mod tests {
                     Point::new(1.0, 0.0),
                     Point::new(1.0, 3.0),
                     Point::new(0.0, 3.0),
-                ]),
+                ])
+                .unwrap(),
                 sources: vec![2],
                 holes: vec![],
             },
@@ -268,7 +289,8 @@ mod tests {
                     Point::new(3.0, 0.0),
                     Point::new(3.0, 3.0),
                     Point::new(2.0, 3.0),
-                ]),
+                ])
+                .unwrap(),
                 sources: vec![3],
                 holes: vec![],
             },

@@ -375,10 +375,10 @@ mod tests {
 
     #[test]
     fn contacts_found() {
-        let a = Polygon::new(vec![p(0.0, 0.0), p(1.0, 0.0), p(1.0, 1.0), p(0.0, 1.0)]);
-        let b = Polygon::new(vec![p(1.0, 1.0), p(2.0, 1.0), p(2.0, 2.0), p(1.0, 2.0)]);
-        let c = Polygon::new(vec![p(5.0, 5.0), p(6.0, 5.0), p(6.0, 6.0)]);
-        let inner = Polygon::new(vec![p(0.2, 0.2), p(0.4, 0.2), p(0.4, 0.4)]);
+        let a = Polygon::new(vec![p(0.0, 0.0), p(1.0, 0.0), p(1.0, 1.0), p(0.0, 1.0)]).unwrap();
+        let b = Polygon::new(vec![p(1.0, 1.0), p(2.0, 1.0), p(2.0, 2.0), p(1.0, 2.0)]).unwrap();
+        let c = Polygon::new(vec![p(5.0, 5.0), p(6.0, 5.0), p(6.0, 6.0)]).unwrap();
+        let inner = Polygon::new(vec![p(0.2, 0.2), p(0.4, 0.2), p(0.4, 0.4)]).unwrap();
         let found = contacts(&[&a, &b, &c, &inner], true);
         assert_eq!(found.len(), 2);
         assert_eq!(found[0], (0, 1, vec![p(1.0, 1.0)]));

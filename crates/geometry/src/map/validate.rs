@@ -217,7 +217,16 @@ pub(crate) fn validate(
                 ));
             }
         }
-        polygons.push(Polygon::new(ring));
+        let polygon = Polygon::new(ring).map_err(|problem| {
+            cx.err(
+                lines.obstacle(o),
+                MapErrorKind::InvalidPolygon {
+                    obstacle: o,
+                    problem,
+                },
+            )
+        })?;
+        polygons.push(polygon);
     }
 
     // Growing.

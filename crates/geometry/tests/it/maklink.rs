@@ -9,7 +9,7 @@ fn pt(x: f64, y: f64) -> Point {
 }
 
 fn poly(vs: &[(f64, f64)]) -> Polygon {
-    Polygon::new(vs.iter().map(|&(x, y)| pt(x, y)).collect())
+    Polygon::new(vs.iter().map(|&(x, y)| pt(x, y)).collect()).unwrap()
 }
 
 /// The paper's obstacles, in the paper's order.
@@ -227,7 +227,7 @@ mod properties {
                 None => break,
             }
         }
-        let poly = Polygon::new(ring);
+        let poly = Polygon::new(ring).unwrap();
         let edges: Vec<_> = poly.edges().collect();
         let n = edges.len();
         for i in 0..n {
@@ -468,6 +468,7 @@ fn far_from_the_origin_the_paper_map_still_gives_23_links() {
                 .map(|v| pt(v.x + 5e11, v.y + 5e11))
                 .collect(),
         )
+        .unwrap()
     };
     let obstacles: Vec<Polygon> = paper_obstacles().iter().map(shift).collect();
     let bounds = Bounds {

@@ -673,7 +673,7 @@ fn merges_overlapping_obstacles_with_note() {
     // Untouched obstacles keep their exact coordinates.
     assert_eq!(
         map.obstacles[0].polygon,
-        Polygon::new(vec![pt(15.0, 15.0), pt(17.0, 15.0), pt(17.0, 17.0)])
+        Polygon::new(vec![pt(15.0, 15.0), pt(17.0, 15.0), pt(17.0, 17.0)]).unwrap()
     );
     let merged = &map.obstacles[1].polygon;
     assert_eq!(merged.len(), 8);
@@ -967,7 +967,7 @@ fn star_polygon() -> impl Strategy<Value = Polygon> {
                     pt(r * t.cos(), r * t.sin())
                 })
                 .collect();
-            Polygon::new(vs)
+            Polygon::new(vs).unwrap()
         })
 }
 
