@@ -215,8 +215,16 @@ pub enum MapErrorKind {
         /// Where it is.
         at: Point,
     },
-    /// Start or goal is inside or on an obstacle (as grown and merged).
-    #[error("{point} {} lies {} {}", xy(.at), if *.on_boundary { "on the boundary of" } else { "inside" }, Sources(.sources))]
+    /// Start or goal is inside or on an obstacle (as grown and merged). When it is so
+    /// only once the obstacle is grown, the message says by how much it misses the
+    /// obstacle as given.
+    #[error(
+        "{point} {} lies {} {}{}",
+        xy(.at),
+        if *.on_boundary { "on the boundary of" } else { "inside" },
+        Sources(.sources),
+        grown_clearance(*.radius, *.clearance, .sources)
+    )]
     PointInObstacle {
         /// Which one.
         point: Endpoint,
@@ -228,6 +236,11 @@ pub enum MapErrorKind {
         sources: Vec<usize>,
         /// On the boundary rather than inside.
         on_boundary: bool,
+        /// The robot radius the obstacles were grown by.
+        radius: f64,
+        /// When the point lies outside the obstacle as given (so inside or on it only
+        /// once grown): its distance from it (from the nearest of its sources).
+        clearance: Option<f64>,
     },
     /// Start or goal lies in free space that merged or grown obstacles enclose (a hole
     /// that the loader fills).
@@ -281,6 +294,24 @@ fn grown_part(grown: &bool) -> &'static str {
     } else {
         "the point"
     }
+}
+
+fn grown_clearance(radius: f64, clearance: Option<f64>, sources: &[usize]) -> String {
+    let Some(d) = clearance else {
+        return String::new();
+    };
+    let from = if sources.len() > 1 {
+        "the nearest of those obstacles as given"
+    } else {
+        "the obstacle as given"
+    };
+    let by = if d < radius {
+        format!("closer than the radius by {}", radius - d)
+    } else {
+        // The grown polygon circumscribes the exact grown shape.
+        "within the overshoot of the polygon that circumscribes the grown shape".to_string()
+    };
+    format!(" once grown by the robot radius {radius}: it is {d} from {from}, {by}")
 }
 
 fn obstacle_note(problem: &PinnedLinkProblem, sources: &[usize]) -> String {

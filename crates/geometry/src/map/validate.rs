@@ -87,6 +87,18 @@ fn wall_error(
     }
 }
 
+/// The distance from `p` to the boundary of `polygon`.
+fn boundary_distance(polygon: &Polygon, p: Point) -> f64 {
+    polygon
+        .edges()
+        .map(|(a, b)| {
+            let ab = b - a;
+            let t = ((p - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0);
+            (p - (a + ab * t)).norm()
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
 /// Validates a spec; see the module docs of [`crate::map`] for the order of checks.
 pub(crate) fn validate(
     spec: &MapSpec,
@@ -332,6 +344,19 @@ pub(crate) fn validate(
             match piece.polygon.locate(at) {
                 Location::Outside => {}
                 loc => {
+                    let as_given: Vec<&Polygon> = piece
+                        .sources
+                        .iter()
+                        .filter_map(|&s| polygons.get(s))
+                        .collect();
+                    let clearance = (r > 0.0
+                        && as_given.iter().all(|p| p.locate(at) == Location::Outside))
+                    .then(|| {
+                        as_given
+                            .iter()
+                            .map(|p| boundary_distance(p, at))
+                            .fold(f64::INFINITY, f64::min)
+                    });
                     return Err(cx.err(
                         line,
                         MapErrorKind::PointInObstacle {
@@ -340,6 +365,8 @@ pub(crate) fn validate(
                             obstacle,
                             sources: piece.sources.clone(),
                             on_boundary: loc == Location::Boundary,
+                            radius: r,
+                            clearance,
                         },
                     ));
                 }

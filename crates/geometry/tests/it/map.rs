@@ -476,6 +476,67 @@ fn refuses_start_or_goal_in_or_on_obstacle() {
     names(&e, 2, &["goal [11, 10] lies on the boundary of obstacle 0"]);
 }
 
+/// A robot of radius 1.5 and the square [12, 15] × [8, 12] as obstacle 0; `start` on
+/// line 2.
+fn grown_square_with_start(start: &str) -> String {
+    with_obstacles(
+        &format!("robot_radius = 1.5\n{}", HEAD.replace("[1, 1]", start)),
+        &["[[12, 8], [15, 8], [15, 12], [12, 12]]"],
+    )
+}
+
+#[test]
+fn start_inside_obstacle_as_given_says_nothing_of_growing() {
+    let e = refuse(&grown_square_with_start("[13, 10]"));
+    assert_eq!(
+        e.kind,
+        MapErrorKind::PointInObstacle {
+            point: Endpoint::Start,
+            at: pt(13.0, 10.0),
+            obstacle: 0,
+            sources: vec![0],
+            on_boundary: false,
+            radius: 1.5,
+            clearance: None,
+        }
+    );
+    names(&e, 2, &["start [13, 10] lies inside obstacle 0"]);
+    assert!(!e.to_string().contains("grown"), "{e}");
+}
+
+#[test]
+fn start_inside_obstacle_only_once_grown_says_by_how_much() {
+    let e = refuse(&grown_square_with_start("[11, 10]"));
+    assert_eq!(
+        e.kind,
+        MapErrorKind::PointInObstacle {
+            point: Endpoint::Start,
+            at: pt(11.0, 10.0),
+            obstacle: 0,
+            sources: vec![0],
+            on_boundary: false,
+            radius: 1.5,
+            clearance: Some(1.0),
+        }
+    );
+    names(
+        &e,
+        2,
+        &[
+            "start [11, 10] lies inside obstacle 0 once grown by the robot radius 1.5: \
+           it is 1 from the obstacle as given, closer than the radius by 0.5",
+        ],
+    );
+    // Off the corner: the distance is to the corner (12, 8), sqrt(0.5) ≈ 0.71.
+    let e = refuse(&grown_square_with_start("[11.5, 7.5]"));
+    let MapErrorKind::PointInObstacle { clearance, .. } = e.kind else {
+        panic!("{e}");
+    };
+    assert_eq!(clearance, Some(0.5f64.sqrt()));
+    // Clear of the grown obstacle: accepted.
+    ok(&grown_square_with_start("[10.4, 10]"));
+}
+
 /// Four bars that touch at their ends and enclose the square [8, 12]².
 fn frame(head: &str) -> String {
     with_obstacles(
