@@ -15,9 +15,9 @@ fn bench_paper(c: &mut Criterion) {
     let dec = maklink::maklink(&map).expect("the paper map decomposes");
     let mut group = c.benchmark_group("paper");
     group.bench_function("graph+dijkstra", |b| {
-        b.iter(|| dijkstra_path(black_box(&dec), map.start, map.goal).expect("a path"))
+        b.iter(|| dijkstra_path(black_box(&dec), map.start(), map.goal()).expect("a path"))
     });
-    let corridor = dijkstra_path(&dec, map.start, map.goal)
+    let corridor = dijkstra_path(&dec, map.start(), map.goal())
         .expect("a path")
         .corridor;
     group.bench_function("exact-corridor", |b| {
@@ -28,7 +28,7 @@ fn bench_paper(c: &mut Criterion) {
         b.iter(|| corridor.length_at(black_box(&p)).expect("right dimension"))
     });
     group.bench_function("global", |b| {
-        b.iter(|| global_shortest_path(black_box(&dec), map.start, map.goal).expect("a path"))
+        b.iter(|| global_shortest_path(black_box(&dec), map.start(), map.goal()).expect("a path"))
     });
     group.finish();
 }
@@ -39,14 +39,16 @@ fn bench_global(c: &mut Criterion) {
     for n in [10, 100, 1000] {
         let map = random_map(n);
         let dec = maklink::maklink(&map).expect("decomposes");
-        let vertices: usize = map.obstacles.iter().map(|o| o.polygon.len()).sum();
+        let vertices: usize = map.obstacles().iter().map(|o| o.polygon.len()).sum();
         group.throughput(Throughput::Elements(vertices as u64));
         group.bench_with_input(BenchmarkId::new("random", n), &dec, |b, dec| {
-            b.iter(|| global_shortest_path(black_box(dec), map.start, map.goal).expect("a path"))
+            b.iter(|| {
+                global_shortest_path(black_box(dec), map.start(), map.goal()).expect("a path")
+            })
         });
         if n == 1000 {
             group.bench_with_input(BenchmarkId::new("dijkstra-random", n), &dec, |b, dec| {
-                b.iter(|| dijkstra_path(black_box(dec), map.start, map.goal).expect("a path"))
+                b.iter(|| dijkstra_path(black_box(dec), map.start(), map.goal()).expect("a path"))
             });
         }
     }

@@ -13,7 +13,7 @@ fn bench_maklink(c: &mut Criterion) {
     group.sample_size(20);
     for n in [10, 100, 1000] {
         let map = random_map(n);
-        let vertices: usize = map.obstacles.iter().map(|o| o.polygon.len()).sum();
+        let vertices: usize = map.obstacles().iter().map(|o| o.polygon.len()).sum();
         group.throughput(Throughput::Elements(vertices as u64));
         group.bench_with_input(BenchmarkId::new("random", n), &map, |b, map| {
             b.iter(|| maklink::maklink(black_box(map)).expect("decomposes"))

@@ -23,7 +23,7 @@ pub fn paper_map() -> Map {
 pub fn paper_corridor() -> Corridor {
     let map = paper_map();
     let decomposition = maklink::maklink(&map).expect("the paper map decomposes");
-    dijkstra_path(&decomposition, map.start, map.goal)
+    dijkstra_path(&decomposition, map.start(), map.goal())
         .expect("the paper map has a path")
         .corridor
 }
@@ -53,5 +53,5 @@ pub fn star(n: usize, spread: f64) -> Polygon {
             Point::new(500.0 + r * t.cos(), 500.0 + r * t.sin())
         })
         .collect();
-    Polygon::new(ring)
+    Polygon::new(ring).expect("a star is a valid polygon")
 }

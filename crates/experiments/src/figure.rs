@@ -287,13 +287,13 @@ mod tests {
         let d = maklink::maklink(&map).unwrap();
         for titled in [false, true] {
             for n in 0..=8 {
-                let mut f = MapFigure::new(&d, map.start, map.goal);
+                let mut f = MapFigure::new(&d, map.start(), map.goal());
                 if titled {
                     f = f.title("A title");
                 }
                 for k in 0..n {
                     f = f.path(
-                        vec![map.start, map.goal],
+                        vec![map.start(), map.goal()],
                         "#d62828",
                         Stroke::Solid,
                         format!("path {k}"),

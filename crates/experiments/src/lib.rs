@@ -31,11 +31,11 @@
 //! let decomposition = maklink::maklink(&map)?;
 //! assert_eq!(decomposition.links.len(), 25);
 //!
-//! let dijkstra = dijkstra_path(&decomposition, map.start, map.goal)?;
+//! let dijkstra = dijkstra_path(&decomposition, map.start(), map.goal())?;
 //! assert!((dijkstra.length - 507.6919).abs() < 1e-4);
 //! let exact = exact_corridor(&dijkstra.corridor)?;
 //! assert!((exact.length - 439.0011).abs() < 1e-4);
-//! let global = global_shortest_path(&decomposition, map.start, map.goal)?;
+//! let global = global_shortest_path(&decomposition, map.start(), map.goal())?;
 //! assert!((global.length - 437.7698).abs() < 1e-4);
 //!
 //! let problem = CorridorProblem::new(&dijkstra.corridor);

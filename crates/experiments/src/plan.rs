@@ -212,10 +212,14 @@ pub fn plan(
     decomposition: &Decomposition,
     settings: &PlanSettings,
 ) -> Result<PlanRecord, ExperimentError> {
-    let dijkstra: NetworkPath = dijkstra_path(decomposition, map.start, map.goal)?;
+    let dijkstra: NetworkPath = dijkstra_path(decomposition, map.start(), map.goal())?;
     let global: Option<GlobalPath> =
         if settings.with_global || settings.corridor == CorridorChoice::Global {
-            Some(global_shortest_path(decomposition, map.start, map.goal)?)
+            Some(global_shortest_path(
+                decomposition,
+                map.start(),
+                map.goal(),
+            )?)
         } else {
             None
         };
@@ -226,7 +230,7 @@ pub fn plan(
     let optimum = exact_corridor(corridor)?;
     let (result, convergence, statistics) = optimize(corridor, settings)?;
     Ok(PlanRecord {
-        map: map.name.clone(),
+        map: map.name().map(str::to_string),
         dijkstra: PathRecord::new(dijkstra.length, &dijkstra.corridor, dijkstra.points.clone()),
         corridor: settings.corridor,
         optimizer: settings.algorithm,

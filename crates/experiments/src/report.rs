@@ -280,7 +280,7 @@ impl Reproduction {
             random_corridors: Option<&'a Study>,
         }
         let records = Records {
-            map: self.setup.map.name.as_deref(),
+            map: self.setup.map.name(),
             config: &self.config,
             seeds: self.config.seeds(),
             optimum_tolerance: OPTIMUM_TOLERANCE,
@@ -300,18 +300,18 @@ impl Reproduction {
 
     fn fig1(&self) -> String {
         let d = &self.setup.decomposition;
-        MapFigure::new(d, self.setup.map.start, self.setup.map.goal)
+        MapFigure::new(d, self.setup.map.start(), self.setup.map.goal())
             .title(format!(
                 "Fig. 1: map with MAKLINK graph ({} free links; 1–{} pinned, the paper's)",
                 d.links.len(),
-                self.setup.map.pinned_links.len()
+                self.setup.map.pinned_links().len()
             ))
             .to_svg()
     }
 
     fn fig2(&self) -> String {
         let d = &self.setup.decomposition;
-        MapFigure::new(d, self.setup.map.start, self.setup.map.goal)
+        MapFigure::new(d, self.setup.map.start(), self.setup.map.goal())
             .title(format!(
                 "Fig. 2: network graph ({} edges between link midpoints, S and T)",
                 self.setup.network_edges.len()
@@ -329,19 +329,21 @@ impl Reproduction {
             .corridor
             .points_at(&best.p)
             .map_err(crate::ExperimentError::from)?;
-        Ok(MapFigure::new(&s.decomposition, s.map.start, s.map.goal)
-            .title("Fig. 4: Dijkstra path, RCPSO path and the global optimum")
-            .midpoints(false)
-            .dijkstra_path(s.dijkstra.points.clone(), s.dijkstra.length)
-            .optimized_path(
-                points,
-                format!(
-                    "RCPSO ω1, best of {} seeds (seed {}): {:.4}",
-                    self.config.runs, best.seed, best.length
-                ),
-            )
-            .global_path(s.global.points.clone(), s.global.length)
-            .to_svg())
+        Ok(
+            MapFigure::new(&s.decomposition, s.map.start(), s.map.goal())
+                .title("Fig. 4: Dijkstra path, RCPSO path and the global optimum")
+                .midpoints(false)
+                .dijkstra_path(s.dijkstra.points.clone(), s.dijkstra.length)
+                .optimized_path(
+                    points,
+                    format!(
+                        "RCPSO ω1, best of {} seeds (seed {}): {:.4}",
+                        self.config.runs, best.seed, best.length
+                    ),
+                )
+                .global_path(s.global.points.clone(), s.global.length)
+                .to_svg(),
+        )
     }
 
     fn fig5(&self) -> Result<String, ReproduceError> {
@@ -925,7 +927,7 @@ impl Reproduction {
     fn settings_md(&self, s: &mut String, info: &RunInfo) {
         let c = &self.config;
         let s0 = &self.setup;
-        let b = &s0.map.bounds;
+        let b = &s0.map.bounds();
         let _ = writeln!(s, "## Settings and assumptions\n");
         let _ = writeln!(
             s,
@@ -933,11 +935,11 @@ impl Reproduction {
              **Bounds [{}, {}] × [{}, {}]**: the paper prints none; this fits its figure, and every \
              number here is the same for any bounds from 350 to 400.",
             info.map_source,
-            s0.map.name.as_deref().unwrap_or("unnamed"),
-            s0.map.start.x,
-            s0.map.start.y,
-            s0.map.goal.x,
-            s0.map.goal.y,
+            s0.map.name().unwrap_or("unnamed"),
+            s0.map.start().x,
+            s0.map.start().y,
+            s0.map.goal().x,
+            s0.map.goal().y,
             b.min.x,
             b.max.x,
             b.min.y,
@@ -945,7 +947,7 @@ impl Reproduction {
         );
         let pinned: Vec<String> = s0
             .map
-            .pinned_links
+            .pinned_links()
             .iter()
             .enumerate()
             .map(|(i, l)| format!("{}: {} → {}", i + 1, pt(l.from), pt(l.to)))

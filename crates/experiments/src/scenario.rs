@@ -42,7 +42,7 @@ impl Setup {
     /// [`ExperimentError::Plan`] when start or goal is not free or the goal cannot be
     /// reached; [`ExperimentError::Corridor`] for a corridor with non-finite points.
     pub fn new(map: Map, decomposition: Decomposition) -> Result<Self, ExperimentError> {
-        let network = NetworkGraph::new(&decomposition, map.start, map.goal)?;
+        let network = NetworkGraph::new(&decomposition, map.start(), map.goal())?;
         let graph = network.graph();
         let network_edges = graph
             .raw_edges()
@@ -51,7 +51,7 @@ impl Setup {
             .collect();
         let dijkstra = network_shortest_path(&network)?;
         let dijkstra_optimum = exact_corridor(&dijkstra.corridor)?;
-        let global = global_shortest_path(&decomposition, map.start, map.goal)?;
+        let global = global_shortest_path(&decomposition, map.start(), map.goal())?;
         let global_optimum = exact_corridor(&global.corridor)?;
         Ok(Setup {
             map,

@@ -97,7 +97,7 @@ pub fn trial(seed: u64, options: &StudyOptions) -> Result<Option<CorridorTrial>,
     })?;
     let map = Map::from_spec(&generated, "generated", &MapOptions::default())?.map;
     let decomposition = maklink::maklink(&map)?;
-    let dijkstra = dijkstra_path(&decomposition, map.start, map.goal)?;
+    let dijkstra = dijkstra_path(&decomposition, map.start(), map.goal())?;
     let links = dijkstra.corridor.dimension();
     if !(1..=options.max_links).contains(&links) {
         return Ok(None);

@@ -335,7 +335,7 @@ mod tests {
         assert_eq!(a.obstacles.len(), 50);
         let loaded = Map::from_spec(&a, "gen", &MapOptions::default()).unwrap();
         assert!(loaded.notes.is_empty(), "{:?}", loaded.notes);
-        assert_eq!(loaded.map.obstacles.len(), 50);
+        assert_eq!(loaded.map.obstacles().len(), 50);
         let c = generate(&GenerateOptions { seed: 8, ..opts }).unwrap();
         assert_ne!(a, c);
     }

@@ -79,22 +79,41 @@ use crate::{Bounds, Point, Polygon};
 pub const MAX_COORDINATE: f64 = 1e12;
 
 /// A validated map, as the planner sees it.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+///
+/// Valid by construction: the only ways to get one are the checking constructors
+/// ([`Map::from_toml_str`], [`Map::from_spec`]) and [`Map::with_endpoints`]; its fields
+/// are read through accessors. Two maps are equal when what the accessors give is
+/// equal (where they were loaded from does not count).
+#[derive(Clone, Debug, Serialize)]
 pub struct Map {
-    /// The map's name, if the file gives one.
-    pub name: Option<String>,
-    /// Where the robot starts.
-    pub start: Point,
-    /// Where the robot must go.
-    pub goal: Point,
-    /// The workspace: walls all round.
-    pub bounds: Bounds,
-    /// The robot's radius, by which the obstacles have been grown.
-    pub robot_radius: f64,
-    /// The obstacles, grown and merged.
-    pub obstacles: Vec<Obstacle>,
-    /// Free links the decomposition must contain, in file order.
-    pub pinned_links: Vec<PinnedLink>,
+    name: Option<String>,
+    start: Point,
+    goal: Point,
+    bounds: Bounds,
+    robot_radius: f64,
+    obstacles: Vec<Obstacle>,
+    pinned_links: Vec<PinnedLink>,
+    /// What messages name the map by (the loader's `source`).
+    #[serde(skip)]
+    source: String,
+    /// Per obstacle, the free space it encloses that was filled (for messages).
+    #[serde(skip)]
+    holes: Vec<Vec<Polygon>>,
+    /// The file's obstacles before growing, cleaned up, in file order (for messages).
+    #[serde(skip)]
+    given: Vec<Polygon>,
+}
+
+impl PartialEq for Map {
+    fn eq(&self, other: &Self) -> bool {
+        self.name == other.name
+            && self.start == other.start
+            && self.goal == other.goal
+            && self.bounds == other.bounds
+            && self.robot_radius == other.robot_radius
+            && self.obstacles == other.obstacles
+            && self.pinned_links == other.pinned_links
+    }
 }
 
 /// An obstacle of a [`Map`]: grown, merged with whatever it touched.
@@ -201,6 +220,58 @@ impl Map {
         options: &MapOptions,
     ) -> Result<LoadedMap, MapError> {
         validate::validate(spec, &parse::Lines::default(), source, options)
+    }
+
+    /// The same map with another start and goal, checked as the loader checks them
+    /// (finite, inside the bounds, not inside or on an obstacle or in a filled hole).
+    /// Messages name the map by the loader's `source`, without a line.
+    ///
+    /// # Errors
+    /// [`MapErrorKind::NotFinite`], [`MapErrorKind::TooLarge`],
+    /// [`MapErrorKind::PointOutside`], [`MapErrorKind::PointInObstacle`] or
+    /// [`MapErrorKind::PointInHole`], for the start first.
+    pub fn with_endpoints(&self, start: Point, goal: Point) -> Result<Map, MapError> {
+        validate::check_endpoints(self, start, goal)?;
+        Ok(Map {
+            start,
+            goal,
+            ..self.clone()
+        })
+    }
+
+    /// The map's name, if the file gives one.
+    pub fn name(&self) -> Option<&str> {
+        self.name.as_deref()
+    }
+
+    /// Where the robot starts.
+    pub fn start(&self) -> Point {
+        self.start
+    }
+
+    /// Where the robot must go.
+    pub fn goal(&self) -> Point {
+        self.goal
+    }
+
+    /// The workspace: walls all round.
+    pub fn bounds(&self) -> Bounds {
+        self.bounds
+    }
+
+    /// The robot's radius, by which the obstacles have been grown.
+    pub fn robot_radius(&self) -> f64 {
+        self.robot_radius
+    }
+
+    /// The obstacles, grown and merged, ordered by their first source.
+    pub fn obstacles(&self) -> &[Obstacle] {
+        &self.obstacles
+    }
+
+    /// Free links the decomposition must contain, in file order.
+    pub fn pinned_links(&self) -> &[PinnedLink] {
+        &self.pinned_links
     }
 
     /// The map as a spec of its own: obstacles as grown and merged, `robot_radius` 0

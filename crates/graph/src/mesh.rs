@@ -156,7 +156,7 @@ pub(crate) mod tests {
     }
 
     fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Polygon {
-        Polygon::new(vec![pt(x0, y0), pt(x1, y0), pt(x1, y1), pt(x0, y1)])
+        Polygon::new(vec![pt(x0, y0), pt(x1, y0), pt(x1, y1), pt(x0, y1)]).unwrap()
     }
 
     /// Bounds [0,2]x[0,1], no obstacles, two unit cells; with `linked`, the wall-to-wall

@@ -15,28 +15,40 @@ pub(crate) struct Args {
 
 pub(crate) fn run(args: Args) -> Result<(), Failure> {
     let map = super::load_map(&args.map)?;
-    let vertices: usize = map.obstacles.iter().map(|o| o.polygon.len()).sum();
-    let merged = map.obstacles.iter().filter(|o| o.sources.len() > 1).count();
+    let vertices: usize = map.obstacles().iter().map(|o| o.polygon.len()).sum();
+    let merged = map
+        .obstacles()
+        .iter()
+        .filter(|o| o.sources.len() > 1)
+        .count();
     let mut out = String::new();
     writeln!(out, "{}: ok", args.map.display())?;
-    if let Some(name) = &map.name {
+    if let Some(name) = &map.name() {
         writeln!(out, "  name:         {name}")?;
     }
     writeln!(
         out,
         "  bounds:       [{}, {}] x [{}, {}]",
-        map.bounds.min.x, map.bounds.max.x, map.bounds.min.y, map.bounds.max.y
+        map.bounds().min.x,
+        map.bounds().max.x,
+        map.bounds().min.y,
+        map.bounds().max.y
     )?;
-    writeln!(out, "  start:        ({}, {})", map.start.x, map.start.y)?;
-    writeln!(out, "  goal:         ({}, {})", map.goal.x, map.goal.y)?;
-    writeln!(out, "  robot radius: {}", map.robot_radius)?;
+    writeln!(
+        out,
+        "  start:        ({}, {})",
+        map.start().x,
+        map.start().y
+    )?;
+    writeln!(out, "  goal:         ({}, {})", map.goal().x, map.goal().y)?;
+    writeln!(out, "  robot radius: {}", map.robot_radius())?;
     writeln!(
         out,
         "  obstacles:    {} ({} merged from several), {} vertices",
-        map.obstacles.len(),
+        map.obstacles().len(),
         merged,
         vertices
     )?;
-    writeln!(out, "  pinned links: {}", map.pinned_links.len())?;
+    writeln!(out, "  pinned links: {}", map.pinned_links().len())?;
     emit(&out)
 }

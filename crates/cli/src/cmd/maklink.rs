@@ -28,11 +28,11 @@ pub(crate) fn run(args: Args) -> Result<(), Failure> {
     if let Some(svg) = &args.svg {
         let title = format!(
             "{}: {} free links, {} cells",
-            map.name.as_deref().unwrap_or("map"),
+            map.name().unwrap_or("map"),
             d.links.len(),
             d.cells.len()
         );
-        let figure = MapFigure::new(&d, map.start, map.goal).title(title);
+        let figure = MapFigure::new(&d, map.start(), map.goal()).title(title);
         super::write_file(svg, &figure.to_svg())?;
     }
     let mut out = String::new();

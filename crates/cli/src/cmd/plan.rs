@@ -169,8 +169,8 @@ pub(crate) fn run(args: Args) -> Result<(), Failure> {
 }
 
 fn figure(map: &rcpso_geometry::Map, d: &rcpso_geometry::Decomposition, r: &PlanRecord) -> String {
-    let name = map.name.as_deref().unwrap_or("map");
-    let mut f = MapFigure::new(d, map.start, map.goal)
+    let name = map.name().unwrap_or("map");
+    let mut f = MapFigure::new(d, map.start(), map.goal())
         .title(format!(
             "{name}: {} in the {} corridor",
             r.optimizer.label(),

@@ -225,8 +225,8 @@ pub fn validate_pinned_links(
 /// About O(n log n) for n obstacle vertices on maps where each vertex finds a valid
 /// link among its nearest neighbours; O(n²) segment tests in the worst case.
 pub fn maklink(map: &Map) -> Result<Decomposition, MaklinkError> {
-    let obstacles: Vec<Polygon> = map.obstacles.iter().map(|o| o.polygon.clone()).collect();
-    decompose(&map.bounds, &obstacles, &map.pinned_links)
+    let obstacles: Vec<Polygon> = map.obstacles().iter().map(|o| o.polygon.clone()).collect();
+    decompose(&map.bounds(), &obstacles, map.pinned_links())
 }
 
 /// [`maklink`] on bare parts: bounds, obstacles (simple, counter-clockwise, disjoint,

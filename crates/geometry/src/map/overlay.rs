@@ -95,10 +95,11 @@ pub(crate) fn shapes(rings: &[Vec<Point>], region: &Bounds) -> Result<Vec<Shape>
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
-    fn sq(x: f64, y: f64, s: f64) -> Vec<Point> {
+    /// The square `[x, x + s] × [y, y + s]`, counter-clockwise.
+    pub(crate) fn sq(x: f64, y: f64, s: f64) -> Vec<Point> {
         vec![
             Point::new(x, y),
             Point::new(x + s, y),

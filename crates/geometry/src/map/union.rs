@@ -149,15 +149,7 @@ fn tidy(ring: &[Point]) -> Option<Vec<Point>> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn sq(x: f64, y: f64, s: f64) -> Vec<Point> {
-        vec![
-            Point::new(x, y),
-            Point::new(x + s, y),
-            Point::new(x + s, y + s),
-            Point::new(x, y + s),
-        ]
-    }
+    use crate::map::overlay::tests::sq;
 
     #[test]
     fn union_of_overlapping_squares() {

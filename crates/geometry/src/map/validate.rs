@@ -312,77 +312,34 @@ pub(crate) fn validate(
         }
     }
 
-    // Start and goal.
-    for (which, at, line) in [
-        (Endpoint::Start, spec.start, lines.start),
-        (Endpoint::Goal, spec.goal, lines.goal),
-    ] {
-        if !b.contains(at) {
-            return Err(cx.err(line, MapErrorKind::PointOutside { point: which, at }));
-        }
-        for piece in &merged {
-            let pb = piece.polygon.bounds();
-            if !pb.contains(at) {
-                continue;
-            }
-            let obstacle = piece.sources.first().copied().unwrap_or(0);
-            let in_hole = piece
-                .holes
-                .iter()
-                .any(|h| h.bounds().contains(at) && h.locate(at) == Location::Inside);
-            if in_hole {
-                return Err(cx.err(
-                    line,
-                    MapErrorKind::PointInHole {
-                        point: which,
-                        at,
-                        obstacle,
-                        sources: piece.sources.clone(),
-                    },
-                ));
-            }
-            match piece.polygon.locate(at) {
-                Location::Outside => {}
-                loc => {
-                    let as_given: Vec<&Polygon> = piece
-                        .sources
-                        .iter()
-                        .filter_map(|&s| polygons.get(s))
-                        .collect();
-                    let clearance = (r > 0.0
-                        && as_given.iter().all(|p| p.locate(at) == Location::Outside))
-                    .then(|| {
-                        as_given
-                            .iter()
-                            .map(|p| boundary_distance(p, at))
-                            .fold(f64::INFINITY, f64::min)
-                    });
-                    return Err(cx.err(
-                        line,
-                        MapErrorKind::PointInObstacle {
-                            point: which,
-                            at,
-                            obstacle,
-                            sources: piece.sources.clone(),
-                            on_boundary: loc == Location::Boundary,
-                            radius: r,
-                            clearance,
-                        },
-                    ));
-                }
-            }
-        }
-    }
-
-    let obstacles: Vec<Obstacle> = merged
-        .into_iter()
-        .map(|p| Obstacle {
+    let mut obstacles: Vec<Obstacle> = Vec::with_capacity(merged.len());
+    let mut holes: Vec<Vec<Polygon>> = Vec::with_capacity(merged.len());
+    for p in merged {
+        obstacles.push(Obstacle {
             polygon: p.polygon,
             sources: p.sources,
-        })
-        .collect();
+        });
+        holes.push(p.holes);
+    }
+    let map = Map {
+        name: spec.name.clone(),
+        start: spec.start,
+        goal: spec.goal,
+        bounds: b,
+        robot_radius: r,
+        obstacles,
+        pinned_links: spec.pinned_links.clone(),
+        source: source.to_string(),
+        holes,
+        given: polygons,
+    };
+
+    // Start and goal.
+    endpoint(&cx, &map, Endpoint::Start, spec.start, lines.start)?;
+    endpoint(&cx, &map, Endpoint::Goal, spec.goal, lines.goal)?;
 
     // Pinned links, last.
+    let obstacles = &map.obstacles;
     let final_polygons: Vec<Polygon> = obstacles.iter().map(|o| o.polygon.clone()).collect();
     if let Err(e) = validate_pinned_links(&b, &final_polygons, &spec.pinned_links) {
         let line = match e.problem {
@@ -406,16 +363,83 @@ pub(crate) fn validate(
         ));
     }
 
-    Ok(LoadedMap {
-        map: Map {
-            name: spec.name.clone(),
-            start: spec.start,
-            goal: spec.goal,
-            bounds: b,
-            robot_radius: r,
-            obstacles,
-            pinned_links: spec.pinned_links.clone(),
-        },
-        notes,
-    })
+    Ok(LoadedMap { map, notes })
+}
+
+/// Checks another start and goal for `map` (see [`Map::with_endpoints`]).
+pub(crate) fn check_endpoints(map: &Map, start: Point, goal: Point) -> Result<(), MapError> {
+    let cx = Ctx {
+        source: &map.source,
+    };
+    cx.point(Place::Start, None, start)?;
+    cx.point(Place::Goal, None, goal)?;
+    endpoint(&cx, map, Endpoint::Start, start, None)?;
+    endpoint(&cx, map, Endpoint::Goal, goal, None)
+}
+
+/// Refuses a start or goal outside the bounds, in a filled hole, or inside or on an
+/// obstacle (saying how far it is from the obstacle as given when only growing made
+/// it touch).
+fn endpoint(
+    cx: &Ctx<'_>,
+    map: &Map,
+    which: Endpoint,
+    at: Point,
+    line: Option<usize>,
+) -> Result<(), MapError> {
+    if !map.bounds.contains(at) {
+        return Err(cx.err(line, MapErrorKind::PointOutside { point: which, at }));
+    }
+    for (obstacle, holes) in map.obstacles.iter().zip(&map.holes) {
+        let pb = obstacle.polygon.bounds();
+        if !pb.contains(at) {
+            continue;
+        }
+        let first = obstacle.sources.first().copied().unwrap_or(0);
+        let in_hole = holes
+            .iter()
+            .any(|h| h.bounds().contains(at) && h.locate(at) == Location::Inside);
+        if in_hole {
+            return Err(cx.err(
+                line,
+                MapErrorKind::PointInHole {
+                    point: which,
+                    at,
+                    obstacle: first,
+                    sources: obstacle.sources.clone(),
+                },
+            ));
+        }
+        match obstacle.polygon.locate(at) {
+            Location::Outside => {}
+            loc => {
+                let as_given: Vec<&Polygon> = obstacle
+                    .sources
+                    .iter()
+                    .filter_map(|&s| map.given.get(s))
+                    .collect();
+                let clearance = (map.robot_radius > 0.0
+                    && as_given.iter().all(|p| p.locate(at) == Location::Outside))
+                .then(|| {
+                    as_given
+                        .iter()
+                        .map(|p| boundary_distance(p, at))
+                        .fold(f64::INFINITY, f64::min)
+                });
+                return Err(cx.err(
+                    line,
+                    MapErrorKind::PointInObstacle {
+                        point: which,
+                        at,
+                        obstacle: first,
+                        sources: obstacle.sources.clone(),
+                        on_boundary: loc == Location::Boundary,
+                        radius: map.robot_radius,
+                        clearance,
+                    },
+                ));
+            }
+        }
+    }
+    Ok(())
 }

@@ -77,14 +77,14 @@ fn paper_map_loads_unchanged() {
     let loaded = ok(&repo_map("paper.toml"));
     assert!(loaded.notes.is_empty());
     let map = loaded.map;
-    assert_eq!(map.name.as_deref(), Some("paper"));
-    assert_eq!(map.obstacles.len(), 6);
-    assert_eq!(map.pinned_links.len(), 9);
+    assert_eq!(map.name(), Some("paper"));
+    assert_eq!(map.obstacles().len(), 6);
+    assert_eq!(map.pinned_links().len(), 9);
     assert_eq!(map.vertex_count(), 4 + 4 + 4 + 3 + 5 + 3);
     // Untouched obstacles keep their coordinates (reordered counter-clockwise).
-    let o1 = map.obstacles[0].polygon.vertices();
+    let o1 = map.obstacles()[0].polygon.vertices();
     assert!(o1.contains(&pt(40.0, 288.0)) && o1.contains(&pt(66.0, 151.0)));
-    for (i, o) in map.obstacles.iter().enumerate() {
+    for (i, o) in map.obstacles().iter().enumerate() {
         assert_eq!(o.sources, vec![i]);
         assert!(o.polygon.area() > 0.0);
     }
@@ -100,13 +100,13 @@ fn integers_either_winding_and_defaults() {
         ],
     );
     let map = ok(&text).map;
-    assert_eq!(map.robot_radius, 0.0);
-    assert_eq!(map.name, None);
-    assert!(map.pinned_links.is_empty());
-    for o in &map.obstacles {
+    assert_eq!(map.robot_radius(), 0.0);
+    assert_eq!(map.name(), None);
+    assert!(map.pinned_links().is_empty());
+    for o in map.obstacles() {
         assert!(rcpso_geometry::polygon::signed_area(o.polygon.vertices()) > 0.0);
     }
-    assert_eq!(map.obstacles[0].polygon.len(), 4);
+    assert_eq!(map.obstacles()[0].polygon.len(), 4);
 }
 
 #[test]
@@ -129,7 +129,7 @@ fn spec_path_and_toml_round_trip() {
     assert_eq!(a.map, b.map);
     // The validated map written back (grown, radius 0) loads as itself.
     let again = Map::from_spec(&a.map.to_spec(), "again", &MapOptions::default()).unwrap();
-    assert_eq!(again.map.obstacles, a.map.obstacles);
+    assert_eq!(again.map.obstacles(), a.map.obstacles());
     // Errors of a spec name the source, without a line.
     let mut bad = spec.clone();
     bad.robot_radius = -1.0;
@@ -676,7 +676,7 @@ fn refuses_crossing_pinned_links() {
 fn drops_repeated_vertices_with_note() {
     let text = with_obstacles(HEAD, &["[[5, 5], [8, 5], [8, 5], [8, 8], [5, 5]]"]);
     let loaded = ok(&text);
-    assert_eq!(loaded.map.obstacles[0].polygon.len(), 3);
+    assert_eq!(loaded.map.obstacles()[0].polygon.len(), 3);
     assert_eq!(loaded.notes.len(), 1);
     let note = &loaded.notes[0];
     assert_eq!(
@@ -698,7 +698,7 @@ fn drops_repeated_vertices_with_note() {
 fn drops_collinear_vertices_with_note() {
     let text = with_obstacles(HEAD, &["[[5, 5], [6, 5], [8, 5], [8, 8], [5, 8], [5, 6]]"]);
     let loaded = ok(&text);
-    assert_eq!(loaded.map.obstacles[0].polygon.len(), 4);
+    assert_eq!(loaded.map.obstacles()[0].polygon.len(), 4);
     assert_eq!(loaded.notes.len(), 1);
     assert_eq!(
         loaded.notes[0].kind,
@@ -727,16 +727,16 @@ fn merges_overlapping_obstacles_with_note() {
     );
     let loaded = ok(&text);
     let map = &loaded.map;
-    assert_eq!(map.obstacles.len(), 3);
-    assert_eq!(map.obstacles[0].sources, vec![0]);
-    assert_eq!(map.obstacles[1].sources, vec![1, 3]);
-    assert_eq!(map.obstacles[2].sources, vec![2]);
+    assert_eq!(map.obstacles().len(), 3);
+    assert_eq!(map.obstacles()[0].sources, vec![0]);
+    assert_eq!(map.obstacles()[1].sources, vec![1, 3]);
+    assert_eq!(map.obstacles()[2].sources, vec![2]);
     // Untouched obstacles keep their exact coordinates.
     assert_eq!(
-        map.obstacles[0].polygon,
+        map.obstacles()[0].polygon,
         Polygon::new(vec![pt(15.0, 15.0), pt(17.0, 15.0), pt(17.0, 17.0)]).unwrap()
     );
-    let merged = &map.obstacles[1].polygon;
+    let merged = &map.obstacles()[1].polygon;
     assert_eq!(merged.len(), 8);
     assert!((merged.area() - 17.0).abs() < 1e-6);
     assert!(!merged.is_convex());
@@ -774,9 +774,9 @@ fn merges_touching_obstacles() {
         ],
     );
     let loaded = ok(&text);
-    assert_eq!(loaded.map.obstacles.len(), 1);
-    assert_eq!(loaded.map.obstacles[0].sources, vec![0, 1]);
-    let area = loaded.map.obstacles[0].polygon.area();
+    assert_eq!(loaded.map.obstacles().len(), 1);
+    assert_eq!(loaded.map.obstacles()[0].sources, vec![0, 1]);
+    let area = loaded.map.obstacles()[0].polygon.area();
     assert!((8.0..8.0 + 1e-6).contains(&area), "{area}");
     let text = with_obstacles(
         HEAD,
@@ -786,8 +786,8 @@ fn merges_touching_obstacles() {
         ],
     );
     let loaded = ok(&text);
-    assert_eq!(loaded.map.obstacles.len(), 1);
-    assert!((loaded.map.obstacles[0].polygon.area() - 10.0).abs() < 1e-6);
+    assert_eq!(loaded.map.obstacles().len(), 1);
+    assert!((loaded.map.obstacles()[0].polygon.area() - 10.0).abs() < 1e-6);
 }
 
 #[test]
@@ -800,7 +800,7 @@ fn merges_after_growing_with_note() {
         ],
     );
     let loaded = ok(&text);
-    assert_eq!(loaded.map.obstacles.len(), 1);
+    assert_eq!(loaded.map.obstacles().len(), 1);
     assert_eq!(
         loaded
             .notes
@@ -822,8 +822,8 @@ fn merges_after_growing_with_note() {
 #[test]
 fn fills_holes_with_note() {
     let loaded = ok(&frame(HEAD));
-    assert_eq!(loaded.map.obstacles.len(), 1);
-    let o = &loaded.map.obstacles[0];
+    assert_eq!(loaded.map.obstacles().len(), 1);
+    let o = &loaded.map.obstacles()[0];
     assert_eq!(o.sources, vec![0, 1, 2, 3]);
     assert!((o.polygon.area() - 64.0).abs() < 1e-6);
     assert_eq!(o.polygon.locate(pt(10.0, 10.0)), Location::Inside);
@@ -853,7 +853,7 @@ fn concave_map_loads() {
     assert!(
         loaded
             .map
-            .obstacles
+            .obstacles()
             .iter()
             .filter(|o| !o.polygon.is_convex())
             .count()
@@ -864,7 +864,7 @@ fn concave_map_loads() {
 #[test]
 fn merge_map_merges_two_obstacles() {
     let loaded = ok(&repo_map("merge.toml"));
-    assert!(loaded.map.robot_radius > 0.0);
+    assert!(loaded.map.robot_radius() > 0.0);
     let merged: Vec<_> = loaded
         .notes
         .iter()
@@ -881,7 +881,7 @@ fn random_200_map_is_the_generators() {
     let text = repo_map("random-200.toml");
     let loaded = ok(&text);
     assert!(loaded.notes.is_empty());
-    assert_eq!(loaded.map.obstacles.len(), 200);
+    assert_eq!(loaded.map.obstacles().len(), 200);
     let spec = MapSpec::from_toml_str(&text, "random-200.toml").unwrap();
     let seed: u64 = text
         .lines()
@@ -933,7 +933,7 @@ fn big_obstacle_validates_fast() {
     let t = Instant::now();
     let loaded = Map::from_spec(&spec, "big", &MapOptions::default()).unwrap();
     let took = t.elapsed();
-    assert_eq!(loaded.map.obstacles[0].polygon.len(), 20_000);
+    assert_eq!(loaded.map.obstacles()[0].polygon.len(), 20_000);
     // Well under a second in release; debug builds are several times slower.
     assert!(
         took < Duration::from_secs(if cfg!(debug_assertions) { 5 } else { 1 }),
@@ -958,7 +958,7 @@ fn big_obstacle_validates_fast() {
     let t = Instant::now();
     let grown = Map::from_spec(&grown_spec, "big", &MapOptions::default()).unwrap();
     let took = t.elapsed();
-    assert!(!grown.map.obstacles[0].polygon.is_convex());
+    assert!(!grown.map.obstacles()[0].polygon.is_convex());
     assert!(took < Duration::from_secs(3), "{took:?}");
     // And a self-intersecting one is found as fast.
     let mut ring = wavy_ring(20_000, 100.0, 100.0, 80.0);
@@ -983,7 +983,7 @@ fn generated_thousand_obstacles_load_fast() {
     let t = Instant::now();
     let loaded = Map::from_spec(&spec, "gen", &MapOptions::default()).unwrap();
     assert!(t.elapsed() < Duration::from_secs(5));
-    assert_eq!(loaded.map.obstacles.len(), 1000);
+    assert_eq!(loaded.map.obstacles().len(), 1000);
     assert!(loaded.notes.is_empty());
 }
 
@@ -1079,17 +1079,17 @@ proptest! {
         // No repairs: no dropped vertex, no merge (so the obstacles are disjoint).
         prop_assert!(loaded.notes.is_empty(), "{:?}", loaded.notes);
         let map = loaded.map;
-        prop_assert_eq!(map.obstacles.len(), obstacles);
-        for o in &map.obstacles {
+        prop_assert_eq!(map.obstacles().len(), obstacles);
+        for o in map.obstacles() {
             for &v in o.polygon.vertices() {
-                prop_assert!(map.bounds.contains_strictly(v));
+                prop_assert!(map.bounds().contains_strictly(v));
             }
-            prop_assert_eq!(o.polygon.locate(map.start), Location::Outside);
-            prop_assert_eq!(o.polygon.locate(map.goal), Location::Outside);
+            prop_assert_eq!(o.polygon.locate(map.start()), Location::Outside);
+            prop_assert_eq!(o.polygon.locate(map.goal()), Location::Outside);
         }
         // Disjoint, checked independently on bounding boxes plus exact edge tests.
-        for (i, a) in map.obstacles.iter().enumerate() {
-            for b in &map.obstacles[i + 1..] {
+        for (i, a) in map.obstacles().iter().enumerate() {
+            for b in &map.obstacles()[i + 1..] {
                 let (ba, bb) = (a.polygon.bounds(), b.polygon.bounds());
                 if ba.max.x < bb.min.x || bb.max.x < ba.min.x || ba.max.y < bb.min.y || bb.max.y < ba.min.y {
                     continue;
@@ -1151,7 +1151,7 @@ fn pinned_links_survive_loading() {
     );
     let map = ok(&text).map;
     assert_eq!(
-        map.pinned_links,
+        map.pinned_links(),
         vec![PinnedLink {
             from: pt(5.0, 5.0),
             to: pt(0.0, 5.0)
@@ -1180,4 +1180,35 @@ fn a_boundary_that_turns_back_is_refused_not_trimmed() {
         matches!(err.kind, MapErrorKind::SelfIntersecting { .. }),
         "{err}"
     );
+}
+
+#[test]
+fn with_endpoints_checks_as_the_loader_does() {
+    let map = ok(&grown_square_with_start("[1, 1]")).map;
+    let moved = map.with_endpoints(pt(2.0, 3.0), pt(18.0, 17.0)).unwrap();
+    assert_eq!(
+        (moved.start(), moved.goal()),
+        (pt(2.0, 3.0), pt(18.0, 17.0))
+    );
+    assert_eq!(moved.obstacles(), map.obstacles());
+    assert_eq!(moved.bounds(), map.bounds());
+    assert_ne!(moved, map);
+    // The same refusal as loading a file with that start, without the line.
+    let e = map.with_endpoints(pt(11.0, 10.0), map.goal()).unwrap_err();
+    let loaded = refuse(&grown_square_with_start("[11, 10]"));
+    assert_eq!(e.kind, loaded.kind);
+    assert_eq!((e.file.as_str(), e.line), (FILE, None));
+    let e = map.with_endpoints(map.start(), pt(21.0, 1.0)).unwrap_err();
+    assert_eq!(
+        e.kind,
+        MapErrorKind::PointOutside {
+            point: Endpoint::Goal,
+            at: pt(21.0, 1.0)
+        }
+    );
+    let e = map
+        .with_endpoints(pt(f64::NAN, 1.0), map.goal())
+        .unwrap_err();
+    let nan_start = |k: &MapErrorKind| matches!(k, MapErrorKind::NotFinite { place: Place::Start, value } if value.is_nan());
+    assert!(nan_start(&e.kind), "{e}");
 }

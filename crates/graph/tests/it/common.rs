@@ -87,11 +87,11 @@ pub fn segment_avoids(a: Point, b: Point, poly: &Polygon) -> bool {
 /// Whether the polyline runs from `start` to `goal` inside the bounds and through no
 /// obstacle's interior.
 pub fn collision_free(points: &[Point], map: &Map) -> bool {
-    points.first() == Some(&map.start)
-        && points.last() == Some(&map.goal)
-        && points.iter().all(|&p| map.bounds.contains(p))
+    points.first() == Some(&map.start())
+        && points.last() == Some(&map.goal())
+        && points.iter().all(|&p| map.bounds().contains(p))
         && points.windows(2).all(|w| {
-            map.obstacles
+            map.obstacles()
                 .iter()
                 .all(|o| segment_avoids(w[0], w[1], &o.polygon))
         })
@@ -100,10 +100,10 @@ pub fn collision_free(points: &[Point], map: &Map) -> bool {
 /// Like [`collision_free`], but allowing points a hair off the link they lie on: the
 /// optimizers' points `from + (to - from) * p` are rounded.
 pub fn nearly_collision_free(points: &[Point], map: &Map, tol: f64) -> bool {
-    points.first() == Some(&map.start)
-        && points.last() == Some(&map.goal)
+    points.first() == Some(&map.start())
+        && points.last() == Some(&map.goal())
         && points.windows(2).all(|w| {
-            map.obstacles.iter().all(|o| {
+            map.obstacles().iter().all(|o| {
                 segment_avoids(w[0], w[1], &o.polygon)
                     || segment_depth(w[0], w[1], &o.polygon) <= tol
             })
@@ -140,8 +140,8 @@ fn point_segment_distance(p: Point, a: Point, b: Point) -> f64 {
 /// The shortest collision-free path length by brute force: Dijkstra on the full
 /// visibility graph of start, goal and every obstacle vertex.
 pub fn brute_force_shortest(map: &Map) -> Option<f64> {
-    let obstacles: Vec<Polygon> = map.obstacles.iter().map(|o| o.polygon.clone()).collect();
-    brute_force_among(map.start, map.goal, &obstacles)
+    let obstacles: Vec<Polygon> = map.obstacles().iter().map(|o| o.polygon.clone()).collect();
+    brute_force_among(map.start(), map.goal(), &obstacles)
 }
 
 /// [`brute_force_shortest`] on bare obstacles.

@@ -27,7 +27,7 @@ fn nine_links() -> Vec<(Point, Point)> {
 #[test]
 fn dijkstra_507_692_through_nine_links() {
     let (map, dec) = paper();
-    let path = dijkstra_path(&dec, map.start, map.goal).unwrap();
+    let path = dijkstra_path(&dec, map.start(), map.goal()).unwrap();
     assert!(
         (path.length - 507.692).abs() < 1e-3,
         "length {}",
@@ -46,7 +46,7 @@ fn dijkstra_507_692_through_nine_links() {
 #[test]
 fn exact_439_0011() {
     let (map, dec) = paper();
-    let path = dijkstra_path(&dec, map.start, map.goal).unwrap();
+    let path = dijkstra_path(&dec, map.start(), map.goal()).unwrap();
     let opt = exact_corridor(&path.corridor).unwrap();
     assert!(
         (opt.length - 439.0011).abs() < 5e-4,
@@ -70,7 +70,7 @@ fn exact_439_0011() {
 #[test]
 fn global_437_7698() {
     let (map, dec) = paper();
-    let path = global_shortest_path(&dec, map.start, map.goal).unwrap();
+    let path = global_shortest_path(&dec, map.start(), map.goal()).unwrap();
     assert!(
         (path.length - 437.7698).abs() < 1e-4,
         "length {}",

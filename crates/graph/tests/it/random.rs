@@ -16,9 +16,9 @@ proptest! {
         concave in prop_oneof![Just(0.0), Just(0.5), Just(1.0)],
     ) {
         let (map, dec) = random(obstacles, seed, concave);
-        let dijkstra = dijkstra_path(&dec, map.start, map.goal).unwrap();
+        let dijkstra = dijkstra_path(&dec, map.start(), map.goal()).unwrap();
         let exact = exact_corridor(&dijkstra.corridor).unwrap();
-        let global = global_shortest_path(&dec, map.start, map.goal).unwrap();
+        let global = global_shortest_path(&dec, map.start(), map.goal()).unwrap();
         let tol = 1e-9 * (1.0 + dijkstra.length);
         prop_assert!(global.length <= exact.length + tol, "global {} > exact {}", global.length, exact.length);
         prop_assert!(exact.length <= dijkstra.length + tol, "exact {} > dijkstra {}", exact.length, dijkstra.length);
@@ -40,7 +40,7 @@ proptest! {
         concave in prop_oneof![Just(0.0), Just(0.5), Just(1.0)],
     ) {
         let (map, dec) = random(obstacles, seed, concave);
-        let global = global_shortest_path(&dec, map.start, map.goal).unwrap();
+        let global = global_shortest_path(&dec, map.start(), map.goal()).unwrap();
         let brute = brute_force_shortest(&map).unwrap();
         prop_assert!((global.length - brute).abs() <= 1e-9 * (1.0 + brute),
             "global {} brute force {}", global.length, brute);
@@ -55,7 +55,7 @@ fn global_equals_brute_force_on_larger_maps() {
     for seed in 0..20u64 {
         for obstacles in [40, 80] {
             let (map, dec) = random(obstacles, seed, 0.5);
-            let global = global_shortest_path(&dec, map.start, map.goal).unwrap();
+            let global = global_shortest_path(&dec, map.start(), map.goal()).unwrap();
             let brute = brute_force_shortest(&map).unwrap();
             assert!(
                 (global.length - brute).abs() <= 1e-9 * (1.0 + brute),

@@ -20,7 +20,7 @@ fn star(n: usize, spread: f64, seed: u64) -> Polygon {
             pt(x.round() / 1000.0, y.round() / 1000.0)
         })
         .collect();
-    Polygon::new(ring)
+    Polygon::new(ring).unwrap()
 }
 
 #[test]
