@@ -25,7 +25,7 @@ pub fn paper_corridor() -> Corridor {
     let map = paper_map();
     // tidy: allow(unwrap) a bench fixture from a known-valid input; a failure is a broken checkout
     let decomposition = maklink::maklink(&map).expect("the paper map decomposes");
-    dijkstra_path(&decomposition, map.start, map.goal)
+    dijkstra_path(&decomposition, map.start(), map.goal())
         // tidy: allow(unwrap) a bench fixture from a known-valid input; a failure is a broken checkout
         .expect("the paper map has a path")
         .corridor
@@ -58,5 +58,6 @@ pub fn star(n: usize, spread: f64) -> Polygon {
             Point::new(500.0 + r * t.cos(), 500.0 + r * t.sin())
         })
         .collect();
-    Polygon::new(ring)
+    // tidy: allow(unwrap) a bench fixture from a known-valid input; a failure is a broken checkout
+    Polygon::new(ring).expect("a star is a valid polygon")
 }

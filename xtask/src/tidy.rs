@@ -110,20 +110,60 @@ fn check_package(root: &Path, dir: &str, report: &mut Report) -> Result<manifest
         .collect();
     report.violations.extend(tests_layout(dir, &tests));
     let src_dir = format!("{dir}/src/");
-    for file in &files {
-        let text = read(root, file)?;
+    let texts = files
+        .iter()
+        .map(|f| read(root, f))
+        .collect::<Result<Vec<String>>>()?;
+    let test_files: Vec<String> = files
+        .iter()
+        .zip(&texts)
+        .flat_map(|(f, t)| test_module_files(f, t))
+        .collect();
+    for (file, text) in files.iter().zip(&texts) {
         let lines = text.lines().count();
         report
             .violations
             .extend(length_violation(file, lines, TOO_LONG));
-        if file.starts_with(&src_dir) {
-            let (violations, allowances) = source::check_source(file, &text, library);
+        if file.starts_with(&src_dir) && !test_files.contains(file) {
+            let (violations, allowances) = source::check_source(file, text, library);
             report.violations.extend(violations);
             report.allowances.extend(allowances);
         }
     }
     report.files += files.len();
     Ok(package)
+}
+
+/// The files of the modules that `file` (whose text is `text`) declares as
+/// `#[cfg(test)] mod name;`: `name.rs` or `name/mod.rs` in its module folder (its own
+/// folder for `lib.rs`, `main.rs` and `mod.rs`, else the folder named after it). They are
+/// test code as a whole.
+fn test_module_files(file: &str, text: &str) -> Vec<String> {
+    let (folder, stem) = file.rsplit_once('/').unwrap_or(("", file));
+    let module_dir = match stem {
+        "lib.rs" | "main.rs" | "mod.rs" => folder.to_string(),
+        _ => format!("{folder}/{}", stem.trim_end_matches(".rs")),
+    };
+    let mut found = Vec::new();
+    let mut lines = text.lines().map(str::trim);
+    while let Some(line) = lines.next() {
+        if line != "#[cfg(test)]" {
+            continue;
+        }
+        let Some(next) = lines.next() else { break };
+        let declared = next
+            .strip_prefix("pub(crate) ")
+            .or_else(|| next.strip_prefix("pub "))
+            .unwrap_or(next);
+        if let Some(name) = declared
+            .strip_prefix("mod ")
+            .and_then(|r| r.strip_suffix(';'))
+        {
+            found.push(format!("{module_dir}/{name}.rs"));
+            found.push(format!("{module_dir}/{name}/mod.rs"));
+        }
+    }
+    found
 }
 
 /// The package folders of the workspace `members` (`dir/*` globs expanded to the folders
@@ -303,5 +343,22 @@ mod tests {
             what: "x".to_string(),
         };
         assert_eq!(v.to_string(), "a/b.rs:7: unwrap: x");
+    }
+
+    #[test]
+    fn test_modules_declared_out_of_line_are_test_code() {
+        let text = "mod axes;\n#[cfg(test)]\nmod tests;\n";
+        assert_eq!(
+            test_module_files("crates/plan/src/figure.rs", text),
+            [
+                "crates/plan/src/figure/tests.rs",
+                "crates/plan/src/figure/tests/mod.rs"
+            ]
+        );
+        assert_eq!(
+            test_module_files("crates/a/src/lib.rs", "#[cfg(test)]\npub(crate) mod t;")[0],
+            "crates/a/src/t.rs"
+        );
+        assert!(test_module_files("crates/a/src/lib.rs", "#[cfg(test)]\nmod t {").is_empty());
     }
 }

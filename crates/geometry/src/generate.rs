@@ -62,6 +62,7 @@ impl Default for GenerateOptions {
 
 /// Options that [`generate`] refuses.
 #[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum GenerateError {
     /// `size` is not a finite number from [`MIN_SIZE`] to [`MAX_COORDINATE`].
     #[error("size {0} must be finite, at least {MIN_SIZE:e} and at most {MAX_COORDINATE:e}")]
@@ -334,7 +335,7 @@ mod tests {
         assert_eq!(a.obstacles.len(), 50);
         let loaded = Map::from_spec(&a, "gen", &MapOptions::default()).unwrap();
         assert!(loaded.notes.is_empty(), "{:?}", loaded.notes);
-        assert_eq!(loaded.map.obstacles.len(), 50);
+        assert_eq!(loaded.map.obstacles().len(), 50);
         let c = generate(&GenerateOptions { seed: 8, ..opts }).unwrap();
         assert_ne!(a, c);
     }

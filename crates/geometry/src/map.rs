@@ -48,23 +48,29 @@
 //!    Holes of a union (free space enclosed by merged obstacles) are filled, with a
 //!    note.
 //! 6. Refuse a start or goal outside the bounds, inside or on an obstacle, or inside a
-//!    filled hole.
+//!    filled hole. A point that is inside or on an obstacle only once it is grown is
+//!    refused with its distance from the obstacle as given.
 //! 7. Check the pinned links ([`crate::maklink::validate_pinned_links`]) against the
 //!    final obstacles: with `robot_radius > 0` their ends must be vertices of the
 //!    *grown* obstacles (or on a wall).
 
+mod display;
+mod error;
 mod merge;
+mod note;
 pub(crate) mod overlay;
 mod parse;
 pub(crate) mod ring;
+pub(crate) mod union;
 mod validate;
-
-use std::fmt;
 
 use serde::{Deserialize, Serialize};
 
+pub use self::error::{Endpoint, MapError, MapErrorKind, Place};
+pub use self::merge::MergeError;
+pub use self::note::{Note, NoteKind};
+pub use self::union::UnionError;
 use crate::grow::GrowOptions;
-use crate::maklink::PinnedLinkProblem;
 use crate::{Bounds, Point, Polygon};
 
 /// The largest coordinate magnitude (and radius) a map may use: larger numbers are
@@ -73,22 +79,41 @@ use crate::{Bounds, Point, Polygon};
 pub const MAX_COORDINATE: f64 = 1e12;
 
 /// A validated map, as the planner sees it.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+///
+/// Valid by construction: the only ways to get one are the checking constructors
+/// ([`Map::from_toml_str`], [`Map::from_spec`]) and [`Map::with_endpoints`]; its fields
+/// are read through accessors. Two maps are equal when what the accessors give is
+/// equal (where they were loaded from does not count).
+#[derive(Clone, Debug, Serialize)]
 pub struct Map {
-    /// The map's name, if the file gives one.
-    pub name: Option<String>,
-    /// Where the robot starts.
-    pub start: Point,
-    /// Where the robot must go.
-    pub goal: Point,
-    /// The workspace: walls all round.
-    pub bounds: Bounds,
-    /// The robot's radius, by which the obstacles have been grown.
-    pub robot_radius: f64,
-    /// The obstacles, grown and merged.
-    pub obstacles: Vec<Obstacle>,
-    /// Free links the decomposition must contain, in file order.
-    pub pinned_links: Vec<PinnedLink>,
+    name: Option<String>,
+    start: Point,
+    goal: Point,
+    bounds: Bounds,
+    robot_radius: f64,
+    obstacles: Vec<Obstacle>,
+    pinned_links: Vec<PinnedLink>,
+    /// What messages name the map by (the loader's `source`).
+    #[serde(skip)]
+    source: String,
+    /// Per obstacle, the free space it encloses that was filled (for messages).
+    #[serde(skip)]
+    holes: Vec<Vec<Polygon>>,
+    /// The file's obstacles before growing, cleaned up, in file order (for messages).
+    #[serde(skip)]
+    given: Vec<Polygon>,
+}
+
+impl PartialEq for Map {
+    fn eq(&self, other: &Self) -> bool {
+        self.name == other.name
+            && self.start == other.start
+            && self.goal == other.goal
+            && self.bounds == other.bounds
+            && self.robot_radius == other.robot_radius
+            && self.obstacles == other.obstacles
+            && self.pinned_links == other.pinned_links
+    }
 }
 
 /// An obstacle of a [`Map`]: grown, merged with whatever it touched.
@@ -197,6 +222,58 @@ impl Map {
         validate::validate(spec, &parse::Lines::default(), source, options)
     }
 
+    /// The same map with another start and goal, checked as the loader checks them
+    /// (finite, inside the bounds, not inside or on an obstacle or in a filled hole).
+    /// Messages name the map by the loader's `source`, without a line.
+    ///
+    /// # Errors
+    /// [`MapErrorKind::NotFinite`], [`MapErrorKind::TooLarge`],
+    /// [`MapErrorKind::PointOutside`], [`MapErrorKind::PointInObstacle`] or
+    /// [`MapErrorKind::PointInHole`], for the start first.
+    pub fn with_endpoints(&self, start: Point, goal: Point) -> Result<Map, MapError> {
+        validate::check_endpoints(self, start, goal)?;
+        Ok(Map {
+            start,
+            goal,
+            ..self.clone()
+        })
+    }
+
+    /// The map's name, if the file gives one.
+    pub fn name(&self) -> Option<&str> {
+        self.name.as_deref()
+    }
+
+    /// Where the robot starts.
+    pub fn start(&self) -> Point {
+        self.start
+    }
+
+    /// Where the robot must go.
+    pub fn goal(&self) -> Point {
+        self.goal
+    }
+
+    /// The workspace: walls all round.
+    pub fn bounds(&self) -> Bounds {
+        self.bounds
+    }
+
+    /// The robot's radius, by which the obstacles have been grown.
+    pub fn robot_radius(&self) -> f64 {
+        self.robot_radius
+    }
+
+    /// The obstacles, grown and merged, ordered by their first source.
+    pub fn obstacles(&self) -> &[Obstacle] {
+        &self.obstacles
+    }
+
+    /// Free links the decomposition must contain, in file order.
+    pub fn pinned_links(&self) -> &[PinnedLink] {
+        &self.pinned_links
+    }
+
     /// The map as a spec of its own: obstacles as grown and merged, `robot_radius` 0
     /// (so that loading [`MapSpec::to_toml`] of it gives this map back).
     pub fn to_spec(&self) -> MapSpec {
@@ -218,462 +295,5 @@ impl Map {
     /// The number of obstacle vertices.
     pub fn vertex_count(&self) -> usize {
         self.obstacles.iter().map(|o| o.polygon.len()).sum()
-    }
-}
-
-/// Which of the map's two points.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Endpoint {
-    /// The start.
-    Start,
-    /// The goal.
-    Goal,
-}
-
-impl fmt::Display for Endpoint {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            Endpoint::Start => "start",
-            Endpoint::Goal => "goal",
-        })
-    }
-}
-
-/// Where a number sits in a map.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Place {
-    /// `start`.
-    Start,
-    /// `goal`.
-    Goal,
-    /// `robot_radius`.
-    RobotRadius,
-    /// `bounds.min`.
-    BoundsMin,
-    /// `bounds.max`.
-    BoundsMax,
-    /// A vertex of an obstacle (file indices).
-    Vertex {
-        /// The obstacle's index in the file.
-        obstacle: usize,
-        /// The vertex's index in the obstacle's list.
-        vertex: usize,
-    },
-    /// An end of a pinned link (0 = `from`, 1 = `to`).
-    PinnedLinkEnd {
-        /// The link's index in the file.
-        link: usize,
-        /// 0 for `from`, 1 for `to`.
-        end: usize,
-    },
-}
-
-impl fmt::Display for Place {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Place::Start => f.write_str("start"),
-            Place::Goal => f.write_str("goal"),
-            Place::RobotRadius => f.write_str("robot_radius"),
-            Place::BoundsMin => f.write_str("bounds.min"),
-            Place::BoundsMax => f.write_str("bounds.max"),
-            Place::Vertex { obstacle, vertex } => write!(f, "obstacle {obstacle}, vertex {vertex}"),
-            Place::PinnedLinkEnd { link, end } => {
-                write!(
-                    f,
-                    "pinned link {link}, `{}`",
-                    if *end == 0 { "from" } else { "to" }
-                )
-            }
-        }
-    }
-}
-
-/// Writes `[x, y]`.
-struct Xy(Point);
-
-impl fmt::Display for Xy {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "[{}, {}]", self.0.x, self.0.y)
-    }
-}
-
-/// Writes a list of indices, eliding the middle of a long one.
-struct List<'a>(&'a [usize]);
-
-impl fmt::Display for List<'_> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        const SHOWN: usize = 8;
-        let v = self.0;
-        for (k, i) in v.iter().take(SHOWN).enumerate() {
-            if k > 0 {
-                f.write_str(", ")?;
-            }
-            write!(f, "{i}")?;
-        }
-        if v.len() > SHOWN {
-            write!(f, " and {} more", v.len() - SHOWN)?;
-        }
-        Ok(())
-    }
-}
-
-/// Writes `obstacle 3` or `obstacle 3 (merged from obstacles 3, 5)`.
-struct Sources<'a>(&'a [usize]);
-
-impl fmt::Display for Sources<'_> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self.0 {
-            [] => f.write_str("an obstacle"),
-            [one] => write!(f, "obstacle {one}"),
-            many => write!(
-                f,
-                "obstacle {} (merged from obstacles {})",
-                many[0],
-                List(many)
-            ),
-        }
-    }
-}
-
-/// What is wrong with a map.
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
-pub enum MapErrorKind {
-    /// The text is not TOML.
-    #[error("TOML syntax error: {message}")]
-    Syntax {
-        /// The parser's message.
-        message: String,
-    },
-    /// A field is missing, has the wrong type or length, or is not part of the format.
-    #[error("{message}")]
-    Schema {
-        /// The deserializer's message.
-        message: String,
-    },
-    /// A number is NaN or infinite.
-    #[error("{place}: {value} is not a finite number")]
-    NotFinite {
-        /// Where it is.
-        place: Place,
-        /// The number.
-        value: f64,
-    },
-    /// A number's magnitude exceeds [`MAX_COORDINATE`].
-    #[error("{place}: {value} is too large (magnitude above {MAX_COORDINATE:e})")]
-    TooLarge {
-        /// Where it is.
-        place: Place,
-        /// The number.
-        value: f64,
-    },
-    /// The bounds have zero width or height.
-    #[error("bounds are empty: min {} and max {} give zero width or height", xy(.min), xy(.max))]
-    EmptyBounds {
-        /// `bounds.min`.
-        min: Point,
-        /// `bounds.max`.
-        max: Point,
-    },
-    /// `bounds.max` is below or left of `bounds.min`.
-    #[error("bounds are inverted: max {} is below or left of min {}", xy(.max), xy(.min))]
-    InvertedBounds {
-        /// `bounds.min`.
-        min: Point,
-        /// `bounds.max`.
-        max: Point,
-    },
-    /// `robot_radius` is negative.
-    #[error("robot_radius {radius} is negative")]
-    NegativeRadius {
-        /// The radius.
-        radius: f64,
-    },
-    /// Fewer than 3 distinct, non-collinear vertices.
-    #[error(
-        "obstacle {obstacle}: fewer than 3 distinct non-collinear vertices \
-         ({given} given, {remaining} left after dropping repeated and collinear ones)"
-    )]
-    TooFewVertices {
-        /// The obstacle's index in the file.
-        obstacle: usize,
-        /// How many vertices the file gives.
-        given: usize,
-        /// How many are left after clean-up.
-        remaining: usize,
-    },
-    /// Two edges of an obstacle's boundary meet although they are not neighbours.
-    #[error(
-        "obstacle {obstacle}: the boundary intersects itself: the edge from vertex {} to vertex {} \
-         meets the edge from vertex {} to vertex {}",
-        .first.0, .first.1, .second.0, .second.1
-    )]
-    SelfIntersecting {
-        /// The obstacle's index in the file.
-        obstacle: usize,
-        /// The first edge, as the file indices of its two vertices.
-        first: (usize, usize),
-        /// The second edge.
-        second: (usize, usize),
-    },
-    /// An obstacle (as given, or after growing) reaches outside the bounds.
-    #[error(
-        "{}{}: {} {} lies outside the bounds",
-        Sources(.sources),
-        vertex_part(.vertex),
-        grown_part(.grown),
-        xy(.at)
-    )]
-    ObstacleOutside {
-        /// The obstacle's index in the file (its first source if merged).
-        obstacle: usize,
-        /// All its sources (file indices).
-        sources: Vec<usize>,
-        /// The vertex, when it is one of the file's.
-        vertex: Option<usize>,
-        /// The offending point.
-        at: Point,
-        /// Whether it was found after growing or merging.
-        grown: bool,
-    },
-    /// An obstacle (as given, or after growing) touches a wall. Refused, since the
-    /// decomposition needs free space all round each obstacle.
-    #[error(
-        "{}{}: {} {} lies on a wall (obstacles must keep clear of the walls)",
-        Sources(.sources),
-        vertex_part(.vertex),
-        grown_part(.grown),
-        xy(.at)
-    )]
-    ObstacleTouchesWall {
-        /// The obstacle's index in the file (its first source if merged).
-        obstacle: usize,
-        /// All its sources (file indices).
-        sources: Vec<usize>,
-        /// The vertex, when it is one of the file's.
-        vertex: Option<usize>,
-        /// The offending point.
-        at: Point,
-        /// Whether it was found after growing or merging.
-        grown: bool,
-    },
-    /// Start or goal is outside the bounds.
-    #[error("{point} {} lies outside the bounds", xy(.at))]
-    PointOutside {
-        /// Which one.
-        point: Endpoint,
-        /// Where it is.
-        at: Point,
-    },
-    /// Start or goal is inside or on an obstacle (as grown and merged).
-    #[error("{point} {} lies {} {}", xy(.at), if *.on_boundary { "on the boundary of" } else { "inside" }, Sources(.sources))]
-    PointInObstacle {
-        /// Which one.
-        point: Endpoint,
-        /// Where it is.
-        at: Point,
-        /// The obstacle's index in the file (its first source if merged).
-        obstacle: usize,
-        /// All its sources.
-        sources: Vec<usize>,
-        /// On the boundary rather than inside.
-        on_boundary: bool,
-    },
-    /// Start or goal lies in free space that merged or grown obstacles enclose (a hole
-    /// that the loader fills).
-    #[error("{point} {} lies in free space enclosed by {}: no collision-free path from start to goal", xy(.at), Sources(.sources))]
-    PointInHole {
-        /// Which one.
-        point: Endpoint,
-        /// Where it is.
-        at: Point,
-        /// The obstacle's index in the file (its first source).
-        obstacle: usize,
-        /// All the obstacles whose union encloses it.
-        sources: Vec<usize>,
-    },
-    /// A pinned link is not a valid free link.
-    #[error("pinned link {link}: {problem}{}", obstacle_note(.problem, .cut_sources))]
-    PinnedLink {
-        /// The link's index in the file.
-        link: usize,
-        /// What is wrong. In [`PinnedLinkProblem::CutsObstacle`] the obstacle is an
-        /// index into the map's (merged) obstacles; `cut_sources` gives its file indices.
-        problem: PinnedLinkProblem,
-        /// For [`PinnedLinkProblem::CutsObstacle`]: the file indices of that obstacle.
-        cut_sources: Vec<usize>,
-    },
-    /// Growing an obstacle failed (the polygon boolean library returned something
-    /// unusable; should not happen).
-    #[error("obstacle {obstacle}: growing failed: {reason}")]
-    GrowFailed {
-        /// The obstacle's index in the file.
-        obstacle: usize,
-        /// What went wrong.
-        reason: String,
-    },
-    /// Merging obstacles failed (should not happen).
-    #[error("merging obstacles {} failed: {reason}", List(.sources))]
-    MergeFailed {
-        /// The obstacles' indices in the file.
-        sources: Vec<usize>,
-        /// What went wrong.
-        reason: String,
-    },
-}
-
-fn xy(p: &Point) -> Xy {
-    Xy(*p)
-}
-
-fn vertex_part(v: &Option<usize>) -> String {
-    v.map(|v| format!(", vertex {v}")).unwrap_or_default()
-}
-
-fn grown_part(grown: &bool) -> &'static str {
-    if *grown {
-        "after growing, the point"
-    } else {
-        "the point"
-    }
-}
-
-fn obstacle_note(problem: &PinnedLinkProblem, sources: &[usize]) -> String {
-    match problem {
-        PinnedLinkProblem::CutsObstacle { obstacle }
-            if !sources.is_empty() && sources != [*obstacle] =>
-        {
-            format!(
-                " (of the map's merged obstacles; in the file: {})",
-                Sources(sources)
-            )
-        }
-        _ => String::new(),
-    }
-}
-
-/// A refused map: what is wrong and where.
-///
-/// Shown as `FILE:LINE: message` (or `FILE: message` without a line), where the message
-/// names the obstacle and vertex indices (from 0, in file order).
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
-#[error("{}: {kind}", place(.file, *.line))]
-pub struct MapError {
-    /// The file's name, as the caller gave it.
-    pub file: String,
-    /// The line (from 1), where one is known.
-    pub line: Option<usize>,
-    /// What is wrong.
-    pub kind: MapErrorKind,
-}
-
-fn place(file: &str, line: Option<usize>) -> String {
-    match line {
-        Some(l) => format!("{file}:{l}"),
-        None => file.to_string(),
-    }
-}
-
-/// What a repair did.
-#[derive(Clone, Debug, PartialEq)]
-pub enum NoteKind {
-    /// Vertices equal to the one before them were dropped.
-    RepeatedVertices {
-        /// The obstacle's index in the file.
-        obstacle: usize,
-        /// The dropped vertices' indices in the file.
-        vertices: Vec<usize>,
-    },
-    /// Vertices collinear with their neighbours (including spikes that turn back)
-    /// were dropped.
-    CollinearVertices {
-        /// The obstacle's index in the file.
-        obstacle: usize,
-        /// The dropped vertices' indices in the file.
-        vertices: Vec<usize>,
-    },
-    /// Obstacles that overlap or touch were merged into one.
-    Merged {
-        /// The merged obstacles' indices in the file, sorted.
-        sources: Vec<usize>,
-        /// Whether they meet only after growing by the robot radius.
-        after_growing: bool,
-    },
-    /// Free space enclosed by an obstacle (merged or grown) was filled.
-    HolesFilled {
-        /// The obstacle's sources (file indices).
-        sources: Vec<usize>,
-        /// How many holes.
-        holes: usize,
-        /// Their total area.
-        area: f64,
-    },
-}
-
-impl fmt::Display for NoteKind {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            NoteKind::RepeatedVertices { obstacle, vertices } => write!(
-                f,
-                "obstacle {obstacle}: dropped repeated {} {}",
-                if vertices.len() == 1 {
-                    "vertex"
-                } else {
-                    "vertices"
-                },
-                List(vertices)
-            ),
-            NoteKind::CollinearVertices { obstacle, vertices } => write!(
-                f,
-                "obstacle {obstacle}: dropped collinear {} {}",
-                if vertices.len() == 1 {
-                    "vertex"
-                } else {
-                    "vertices"
-                },
-                List(vertices)
-            ),
-            NoteKind::Merged {
-                sources,
-                after_growing,
-            } => write!(
-                f,
-                "merged obstacles {} into one: they {}",
-                List(sources),
-                if *after_growing {
-                    "overlap or touch once grown by the robot radius"
-                } else {
-                    "overlap or touch"
-                }
-            ),
-            NoteKind::HolesFilled {
-                sources,
-                holes,
-                area,
-            } => write!(
-                f,
-                "{}: filled {holes} enclosed free space{} (area {area:.6})",
-                Sources(sources),
-                if *holes == 1 { "" } else { "s" }
-            ),
-        }
-    }
-}
-
-/// A repair the loader made, for the user to read.
-///
-/// Shown as `FILE:LINE: note: message`.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Note {
-    /// The file's name, as the caller gave it.
-    pub file: String,
-    /// The line (from 1), where one is known.
-    pub line: Option<usize>,
-    /// What was done.
-    pub kind: NoteKind,
-}
-
-impl fmt::Display for Note {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}: note: {}", place(&self.file, self.line), self.kind)
     }
 }

@@ -181,10 +181,11 @@ impl ReproduceConfig {
 
 /// Why the reproduction failed.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum ReproduceError {
-    /// A run or the setup failed.
+    /// A run or the setup failed (boxed: a map error is large).
     #[error(transparent)]
-    Experiment(#[from] ExperimentError),
+    Experiment(Box<ExperimentError>),
     /// A figure could not be drawn.
     #[error(transparent)]
     Chart(#[from] ChartError),
@@ -197,6 +198,12 @@ pub enum ReproduceError {
     /// A scenario the report needs is missing from the results.
     #[error("scenario {0:?} is missing from the results")]
     MissingScenario(String),
+}
+
+impl From<ExperimentError> for ReproduceError {
+    fn from(e: ExperimentError) -> Self {
+        ReproduceError::Experiment(Box::new(e))
+    }
 }
 
 /// A scenario, its record and its curves.

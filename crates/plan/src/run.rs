@@ -28,10 +28,14 @@ pub fn plan(
     decomposition: &Decomposition,
     settings: &PlanSettings,
 ) -> Result<PlanRecord, PlanningError> {
-    let dijkstra: NetworkPath = dijkstra_path(decomposition, map.start, map.goal)?;
+    let dijkstra: NetworkPath = dijkstra_path(decomposition, map.start(), map.goal())?;
     let global: Option<GlobalPath> =
         if settings.with_global || settings.corridor == CorridorChoice::Global {
-            Some(global_shortest_path(decomposition, map.start, map.goal)?)
+            Some(global_shortest_path(
+                decomposition,
+                map.start(),
+                map.goal(),
+            )?)
         } else {
             None
         };
@@ -41,13 +45,13 @@ pub fn plan(
     };
     let optimum = exact_corridor(corridor)?;
     let (mut result, convergence, statistics) = optimize(corridor, settings)?;
-    let tolerance = merge_tolerance(&map.bounds);
+    let tolerance = merge_tolerance(&map.bounds());
     result.points = merge_close_points(&result.points, tolerance);
     let path = |length: f64, corridor: &Corridor, points: &[_]| {
         PathRecord::new(length, corridor, merge_close_points(points, tolerance))
     };
     Ok(PlanRecord {
-        map: map.name.clone(),
+        map: map.name().map(str::to_string),
         dijkstra: path(dijkstra.length, &dijkstra.corridor, &dijkstra.points),
         corridor: settings.corridor,
         optimizer: settings.algorithm,

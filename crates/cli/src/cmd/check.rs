@@ -16,32 +16,36 @@ pub(crate) struct Args {
 
 pub(crate) fn run(args: Args) -> Result<(), Failure> {
     let map = super::load_map(&args.map)?;
-    let vertices: usize = map.obstacles.iter().map(|o| o.polygon.len()).sum();
-    let merged = map.obstacles.iter().filter(|o| o.sources.len() > 1).count();
-    let n = Decimals::new(&map.bounds);
+    let vertices: usize = map.obstacles().iter().map(|o| o.polygon.len()).sum();
+    let merged = map
+        .obstacles()
+        .iter()
+        .filter(|o| o.sources.len() > 1)
+        .count();
+    let n = Decimals::new(&map.bounds());
     let mut out = String::new();
     writeln!(out, "{}: ok", args.map.display())?;
-    if let Some(name) = &map.name {
+    if let Some(name) = map.name() {
         writeln!(out, "  name:         {name}")?;
     }
     writeln!(
         out,
         "  bounds:       [{}, {}] x [{}, {}]",
-        n.number(map.bounds.min.x),
-        n.number(map.bounds.max.x),
-        n.number(map.bounds.min.y),
-        n.number(map.bounds.max.y)
+        n.number(map.bounds().min.x),
+        n.number(map.bounds().max.x),
+        n.number(map.bounds().min.y),
+        n.number(map.bounds().max.y)
     )?;
-    writeln!(out, "  start:        {}", n.point(map.start))?;
-    writeln!(out, "  goal:         {}", n.point(map.goal))?;
-    writeln!(out, "  robot radius: {}", n.number(map.robot_radius))?;
+    writeln!(out, "  start:        {}", n.point(map.start()))?;
+    writeln!(out, "  goal:         {}", n.point(map.goal()))?;
+    writeln!(out, "  robot radius: {}", n.number(map.robot_radius()))?;
     writeln!(
         out,
         "  obstacles:    {} ({} merged from several), {} vertices",
-        map.obstacles.len(),
+        map.obstacles().len(),
         merged,
         vertices
     )?;
-    writeln!(out, "  pinned links: {}", map.pinned_links.len())?;
+    writeln!(out, "  pinned links: {}", map.pinned_links().len())?;
     emit(&out)
 }

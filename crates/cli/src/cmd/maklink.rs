@@ -32,11 +32,11 @@ pub(crate) fn run(args: Args) -> Result<(), Failure> {
     if let Some(svg) = &args.svg {
         let title = format!(
             "{}: {} free links, {} cells",
-            map.name.as_deref().unwrap_or("map"),
+            map.name().unwrap_or("map"),
             d.links.len(),
             d.cells.len()
         );
-        let figure = MapFigure::new(&d, map.start, map.goal).title(title);
+        let figure = MapFigure::new(&d, map.start(), map.goal()).title(title);
         let what = format!(
             "Fig. 1: the map, its {} free links numbered, their midpoints, start and goal",
             d.links.len()
@@ -48,7 +48,7 @@ pub(crate) fn run(args: Args) -> Result<(), Failure> {
         out = serde_json::to_string(&DecompositionJson::new(&d))?;
         out.push('\n');
     } else {
-        let n = Decimals::new(&map.bounds);
+        let n = Decimals::new(&map.bounds());
         writeln!(
             out,
             "{}: {} free links ({} pinned, {} obstacle, {} wall), {} cells",

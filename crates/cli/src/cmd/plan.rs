@@ -252,13 +252,13 @@ pub(crate) fn run(args: Args, given: &ArgMatches) -> Result<(), Failure> {
         text.push('\n');
         emit(&text)
     } else {
-        emit(&summary(&record, &Decimals::new(&map.bounds))?)
+        emit(&summary(&record, &Decimals::new(&map.bounds()))?)
     }
 }
 
 fn figure(map: &Map, d: &Decomposition, r: &PlanRecord) -> String {
-    let name = map.name.as_deref().unwrap_or("map");
-    let mut f = MapFigure::new(d, map.start, map.goal)
+    let name = map.name().unwrap_or("map");
+    let mut f = MapFigure::new(d, map.start(), map.goal())
         .title(format!(
             "{name}: {} in the {} corridor",
             r.optimizer.label(),

@@ -1,7 +1,5 @@
 //! Map files: parsing, refusals, repairs, growing.
 
-use std::time::{Duration, Instant};
-
 use proptest::prelude::*;
 use rcpso_geometry::generate::{GenerateOptions, generate, generate_toml};
 use rcpso_geometry::grow::{GrowOptions, grow};
@@ -77,14 +75,14 @@ fn paper_map_loads_unchanged() {
     let loaded = ok(&repo_map("paper.toml"));
     assert!(loaded.notes.is_empty());
     let map = loaded.map;
-    assert_eq!(map.name.as_deref(), Some("paper"));
-    assert_eq!(map.obstacles.len(), 6);
-    assert_eq!(map.pinned_links.len(), 9);
+    assert_eq!(map.name(), Some("paper"));
+    assert_eq!(map.obstacles().len(), 6);
+    assert_eq!(map.pinned_links().len(), 9);
     assert_eq!(map.vertex_count(), 4 + 4 + 4 + 3 + 5 + 3);
     // Untouched obstacles keep their coordinates (reordered counter-clockwise).
-    let o1 = map.obstacles[0].polygon.vertices();
+    let o1 = map.obstacles()[0].polygon.vertices();
     assert!(o1.contains(&pt(40.0, 288.0)) && o1.contains(&pt(66.0, 151.0)));
-    for (i, o) in map.obstacles.iter().enumerate() {
+    for (i, o) in map.obstacles().iter().enumerate() {
         assert_eq!(o.sources, vec![i]);
         assert!(o.polygon.area() > 0.0);
     }
@@ -100,13 +98,13 @@ fn integers_either_winding_and_defaults() {
         ],
     );
     let map = ok(&text).map;
-    assert_eq!(map.robot_radius, 0.0);
-    assert_eq!(map.name, None);
-    assert!(map.pinned_links.is_empty());
-    for o in &map.obstacles {
+    assert_eq!(map.robot_radius(), 0.0);
+    assert_eq!(map.name(), None);
+    assert!(map.pinned_links().is_empty());
+    for o in map.obstacles() {
         assert!(rcpso_geometry::polygon::signed_area(o.polygon.vertices()) > 0.0);
     }
-    assert_eq!(map.obstacles[0].polygon.len(), 4);
+    assert_eq!(map.obstacles()[0].polygon.len(), 4);
 }
 
 #[test]
@@ -129,7 +127,7 @@ fn spec_path_and_toml_round_trip() {
     assert_eq!(a.map, b.map);
     // The validated map written back (grown, radius 0) loads as itself.
     let again = Map::from_spec(&a.map.to_spec(), "again", &MapOptions::default()).unwrap();
-    assert_eq!(again.map.obstacles, a.map.obstacles);
+    assert_eq!(again.map.obstacles(), a.map.obstacles());
     // Errors of a spec name the source, without a line.
     let mut bad = spec.clone();
     bad.robot_radius = -1.0;
@@ -476,6 +474,67 @@ fn refuses_start_or_goal_in_or_on_obstacle() {
     names(&e, 2, &["goal [11, 10] lies on the boundary of obstacle 0"]);
 }
 
+/// A robot of radius 1.5 and the square [12, 15] × [8, 12] as obstacle 0; `start` on
+/// line 2.
+fn grown_square_with_start(start: &str) -> String {
+    with_obstacles(
+        &format!("robot_radius = 1.5\n{}", HEAD.replace("[1, 1]", start)),
+        &["[[12, 8], [15, 8], [15, 12], [12, 12]]"],
+    )
+}
+
+#[test]
+fn start_inside_obstacle_as_given_says_nothing_of_growing() {
+    let e = refuse(&grown_square_with_start("[13, 10]"));
+    assert_eq!(
+        e.kind,
+        MapErrorKind::PointInObstacle {
+            point: Endpoint::Start,
+            at: pt(13.0, 10.0),
+            obstacle: 0,
+            sources: vec![0],
+            on_boundary: false,
+            radius: 1.5,
+            clearance: None,
+        }
+    );
+    names(&e, 2, &["start [13, 10] lies inside obstacle 0"]);
+    assert!(!e.to_string().contains("grown"), "{e}");
+}
+
+#[test]
+fn start_inside_obstacle_only_once_grown_says_by_how_much() {
+    let e = refuse(&grown_square_with_start("[11, 10]"));
+    assert_eq!(
+        e.kind,
+        MapErrorKind::PointInObstacle {
+            point: Endpoint::Start,
+            at: pt(11.0, 10.0),
+            obstacle: 0,
+            sources: vec![0],
+            on_boundary: false,
+            radius: 1.5,
+            clearance: Some(1.0),
+        }
+    );
+    names(
+        &e,
+        2,
+        &[
+            "start [11, 10] lies inside obstacle 0 once grown by the robot radius 1.5: \
+           it is 1 from the obstacle as given, closer than the radius by 0.5",
+        ],
+    );
+    // Off the corner: the distance is to the corner (12, 8), sqrt(0.5) ≈ 0.71.
+    let e = refuse(&grown_square_with_start("[11.5, 7.5]"));
+    let MapErrorKind::PointInObstacle { clearance, .. } = e.kind else {
+        panic!("{e}");
+    };
+    assert_eq!(clearance, Some(0.5f64.sqrt()));
+    // Clear of the grown obstacle: accepted.
+    ok(&grown_square_with_start("[10.4, 10]"));
+}
+
 /// Four bars that touch at their ends and enclose the square [8, 12]².
 fn frame(head: &str) -> String {
     with_obstacles(
@@ -615,7 +674,7 @@ fn refuses_crossing_pinned_links() {
 fn drops_repeated_vertices_with_note() {
     let text = with_obstacles(HEAD, &["[[5, 5], [8, 5], [8, 5], [8, 8], [5, 5]]"]);
     let loaded = ok(&text);
-    assert_eq!(loaded.map.obstacles[0].polygon.len(), 3);
+    assert_eq!(loaded.map.obstacles()[0].polygon.len(), 3);
     assert_eq!(loaded.notes.len(), 1);
     let note = &loaded.notes[0];
     assert_eq!(
@@ -637,7 +696,7 @@ fn drops_repeated_vertices_with_note() {
 fn drops_collinear_vertices_with_note() {
     let text = with_obstacles(HEAD, &["[[5, 5], [6, 5], [8, 5], [8, 8], [5, 8], [5, 6]]"]);
     let loaded = ok(&text);
-    assert_eq!(loaded.map.obstacles[0].polygon.len(), 4);
+    assert_eq!(loaded.map.obstacles()[0].polygon.len(), 4);
     assert_eq!(loaded.notes.len(), 1);
     assert_eq!(
         loaded.notes[0].kind,
@@ -666,16 +725,16 @@ fn merges_overlapping_obstacles_with_note() {
     );
     let loaded = ok(&text);
     let map = &loaded.map;
-    assert_eq!(map.obstacles.len(), 3);
-    assert_eq!(map.obstacles[0].sources, vec![0]);
-    assert_eq!(map.obstacles[1].sources, vec![1, 3]);
-    assert_eq!(map.obstacles[2].sources, vec![2]);
+    assert_eq!(map.obstacles().len(), 3);
+    assert_eq!(map.obstacles()[0].sources, vec![0]);
+    assert_eq!(map.obstacles()[1].sources, vec![1, 3]);
+    assert_eq!(map.obstacles()[2].sources, vec![2]);
     // Untouched obstacles keep their exact coordinates.
     assert_eq!(
-        map.obstacles[0].polygon,
-        Polygon::new(vec![pt(15.0, 15.0), pt(17.0, 15.0), pt(17.0, 17.0)])
+        map.obstacles()[0].polygon,
+        Polygon::new(vec![pt(15.0, 15.0), pt(17.0, 15.0), pt(17.0, 17.0)]).unwrap()
     );
-    let merged = &map.obstacles[1].polygon;
+    let merged = &map.obstacles()[1].polygon;
     assert_eq!(merged.len(), 8);
     assert!((merged.area() - 17.0).abs() < 1e-6);
     assert!(!merged.is_convex());
@@ -713,9 +772,9 @@ fn merges_touching_obstacles() {
         ],
     );
     let loaded = ok(&text);
-    assert_eq!(loaded.map.obstacles.len(), 1);
-    assert_eq!(loaded.map.obstacles[0].sources, vec![0, 1]);
-    let area = loaded.map.obstacles[0].polygon.area();
+    assert_eq!(loaded.map.obstacles().len(), 1);
+    assert_eq!(loaded.map.obstacles()[0].sources, vec![0, 1]);
+    let area = loaded.map.obstacles()[0].polygon.area();
     assert!((8.0..8.0 + 1e-6).contains(&area), "{area}");
     let text = with_obstacles(
         HEAD,
@@ -725,8 +784,8 @@ fn merges_touching_obstacles() {
         ],
     );
     let loaded = ok(&text);
-    assert_eq!(loaded.map.obstacles.len(), 1);
-    assert!((loaded.map.obstacles[0].polygon.area() - 10.0).abs() < 1e-6);
+    assert_eq!(loaded.map.obstacles().len(), 1);
+    assert!((loaded.map.obstacles()[0].polygon.area() - 10.0).abs() < 1e-6);
 }
 
 #[test]
@@ -739,7 +798,7 @@ fn merges_after_growing_with_note() {
         ],
     );
     let loaded = ok(&text);
-    assert_eq!(loaded.map.obstacles.len(), 1);
+    assert_eq!(loaded.map.obstacles().len(), 1);
     assert_eq!(
         loaded
             .notes
@@ -761,8 +820,8 @@ fn merges_after_growing_with_note() {
 #[test]
 fn fills_holes_with_note() {
     let loaded = ok(&frame(HEAD));
-    assert_eq!(loaded.map.obstacles.len(), 1);
-    let o = &loaded.map.obstacles[0];
+    assert_eq!(loaded.map.obstacles().len(), 1);
+    let o = &loaded.map.obstacles()[0];
     assert_eq!(o.sources, vec![0, 1, 2, 3]);
     assert!((o.polygon.area() - 64.0).abs() < 1e-6);
     assert_eq!(o.polygon.locate(pt(10.0, 10.0)), Location::Inside);
@@ -792,7 +851,7 @@ fn concave_map_loads() {
     assert!(
         loaded
             .map
-            .obstacles
+            .obstacles()
             .iter()
             .filter(|o| !o.polygon.is_convex())
             .count()
@@ -803,7 +862,7 @@ fn concave_map_loads() {
 #[test]
 fn merge_map_merges_two_obstacles() {
     let loaded = ok(&repo_map("merge.toml"));
-    assert!(loaded.map.robot_radius > 0.0);
+    assert!(loaded.map.robot_radius() > 0.0);
     let merged: Vec<_> = loaded
         .notes
         .iter()
@@ -820,7 +879,7 @@ fn random_200_map_is_the_generators() {
     let text = repo_map("random-200.toml");
     let loaded = ok(&text);
     assert!(loaded.notes.is_empty());
-    assert_eq!(loaded.map.obstacles.len(), 200);
+    assert_eq!(loaded.map.obstacles().len(), 200);
     let spec = MapSpec::from_toml_str(&text, "random-200.toml").unwrap();
     let seed: u64 = text
         .lines()
@@ -838,7 +897,7 @@ fn random_200_map_is_the_generators() {
 }
 
 // ---------------------------------------------------------------------------------
-// Speed.
+// Big maps.
 
 /// A simple comb-like ring of about `n` vertices: a disk with a wavy boundary.
 fn wavy_ring(n: usize, cx: f64, cy: f64, r: f64) -> Vec<Point> {
@@ -866,18 +925,15 @@ fn big_spec(ring: Vec<Point>) -> MapSpec {
     }
 }
 
+/// Guards that a 20,000-vertex obstacle keeps every vertex through validation, that a
+/// concave one grown by a radius goes through one union, and that a self-intersection
+/// among 20,000 vertices is found. How fast: the `load` criterion bench (timing goes in
+/// benches, never in tests).
 #[test]
-fn big_obstacle_validates_fast() {
+fn big_obstacles_validate() {
     let spec = big_spec(wavy_ring(20_000, 100.0, 100.0, 80.0));
-    let t = Instant::now();
     let loaded = Map::from_spec(&spec, "big", &MapOptions::default()).unwrap();
-    let took = t.elapsed();
-    assert_eq!(loaded.map.obstacles[0].polygon.len(), 20_000);
-    // Well under a second in release; debug builds are several times slower.
-    assert!(
-        took < Duration::from_secs(if cfg!(debug_assertions) { 5 } else { 1 }),
-        "{took:?}"
-    );
+    assert_eq!(loaded.map.obstacles()[0].polygon.len(), 20_000);
     // Grown by a radius: a concave obstacle, so one union through the boolean
     // library (slow in debug builds: a smaller one there).
     let n = if cfg!(debug_assertions) {
@@ -894,35 +950,28 @@ fn big_obstacle_validates_fast() {
         .collect();
     let mut grown_spec = big_spec(smooth);
     grown_spec.robot_radius = 1.0;
-    let t = Instant::now();
     let grown = Map::from_spec(&grown_spec, "big", &MapOptions::default()).unwrap();
-    let took = t.elapsed();
-    assert!(!grown.map.obstacles[0].polygon.is_convex());
-    assert!(took < Duration::from_secs(3), "{took:?}");
-    // And a self-intersecting one is found as fast.
+    assert!(!grown.map.obstacles()[0].polygon.is_convex());
+    // And a self-intersecting one is found.
     let mut ring = wavy_ring(20_000, 100.0, 100.0, 80.0);
     ring.swap(5_000, 15_000);
-    let t = Instant::now();
     let e = Map::from_spec(&big_spec(ring), "big", &MapOptions::default()).unwrap_err();
     assert!(
         matches!(e.kind, MapErrorKind::SelfIntersecting { obstacle: 0, .. }),
         "{e}"
     );
-    assert!(t.elapsed() < Duration::from_secs(if cfg!(debug_assertions) { 5 } else { 1 }));
 }
 
 #[test]
-fn generated_thousand_obstacles_load_fast() {
+fn generated_thousand_obstacles_load() {
     let spec = generate(&GenerateOptions {
         obstacles: 1000,
         seed: 1,
         ..Default::default()
     })
     .unwrap();
-    let t = Instant::now();
     let loaded = Map::from_spec(&spec, "gen", &MapOptions::default()).unwrap();
-    assert!(t.elapsed() < Duration::from_secs(5));
-    assert_eq!(loaded.map.obstacles.len(), 1000);
+    assert_eq!(loaded.map.obstacles().len(), 1000);
     assert!(loaded.notes.is_empty());
 }
 
@@ -967,7 +1016,7 @@ fn star_polygon() -> impl Strategy<Value = Polygon> {
                     pt(r * t.cos(), r * t.sin())
                 })
                 .collect();
-            Polygon::new(vs)
+            Polygon::new(vs).unwrap()
         })
 }
 
@@ -1018,17 +1067,17 @@ proptest! {
         // No repairs: no dropped vertex, no merge (so the obstacles are disjoint).
         prop_assert!(loaded.notes.is_empty(), "{:?}", loaded.notes);
         let map = loaded.map;
-        prop_assert_eq!(map.obstacles.len(), obstacles);
-        for o in &map.obstacles {
+        prop_assert_eq!(map.obstacles().len(), obstacles);
+        for o in map.obstacles() {
             for &v in o.polygon.vertices() {
-                prop_assert!(map.bounds.contains_strictly(v));
+                prop_assert!(map.bounds().contains_strictly(v));
             }
-            prop_assert_eq!(o.polygon.locate(map.start), Location::Outside);
-            prop_assert_eq!(o.polygon.locate(map.goal), Location::Outside);
+            prop_assert_eq!(o.polygon.locate(map.start()), Location::Outside);
+            prop_assert_eq!(o.polygon.locate(map.goal()), Location::Outside);
         }
         // Disjoint, checked independently on bounding boxes plus exact edge tests.
-        for (i, a) in map.obstacles.iter().enumerate() {
-            for b in &map.obstacles[i + 1..] {
+        for (i, a) in map.obstacles().iter().enumerate() {
+            for b in &map.obstacles()[i + 1..] {
                 let (ba, bb) = (a.polygon.bounds(), b.polygon.bounds());
                 if ba.max.x < bb.min.x || bb.max.x < ba.min.x || ba.max.y < bb.min.y || bb.max.y < ba.min.y {
                     continue;
@@ -1090,7 +1139,7 @@ fn pinned_links_survive_loading() {
     );
     let map = ok(&text).map;
     assert_eq!(
-        map.pinned_links,
+        map.pinned_links(),
         vec![PinnedLink {
             from: pt(5.0, 5.0),
             to: pt(0.0, 5.0)
@@ -1119,4 +1168,35 @@ fn a_boundary_that_turns_back_is_refused_not_trimmed() {
         matches!(err.kind, MapErrorKind::SelfIntersecting { .. }),
         "{err}"
     );
+}
+
+#[test]
+fn with_endpoints_checks_as_the_loader_does() {
+    let map = ok(&grown_square_with_start("[1, 1]")).map;
+    let moved = map.with_endpoints(pt(2.0, 3.0), pt(18.0, 17.0)).unwrap();
+    assert_eq!(
+        (moved.start(), moved.goal()),
+        (pt(2.0, 3.0), pt(18.0, 17.0))
+    );
+    assert_eq!(moved.obstacles(), map.obstacles());
+    assert_eq!(moved.bounds(), map.bounds());
+    assert_ne!(moved, map);
+    // The same refusal as loading a file with that start, without the line.
+    let e = map.with_endpoints(pt(11.0, 10.0), map.goal()).unwrap_err();
+    let loaded = refuse(&grown_square_with_start("[11, 10]"));
+    assert_eq!(e.kind, loaded.kind);
+    assert_eq!((e.file.as_str(), e.line), (FILE, None));
+    let e = map.with_endpoints(map.start(), pt(21.0, 1.0)).unwrap_err();
+    assert_eq!(
+        e.kind,
+        MapErrorKind::PointOutside {
+            point: Endpoint::Goal,
+            at: pt(21.0, 1.0)
+        }
+    );
+    let e = map
+        .with_endpoints(pt(f64::NAN, 1.0), map.goal())
+        .unwrap_err();
+    let nan_start = |k: &MapErrorKind| matches!(k, MapErrorKind::NotFinite { place: Place::Start, value } if value.is_nan());
+    assert!(nan_start(&e.kind), "{e}");
 }

@@ -154,7 +154,7 @@ impl Reproduction {
             random_corridors: Option<&'a Study>,
         }
         let records = Records {
-            map: self.setup.map.name.as_deref(),
+            map: self.setup.map.name(),
             config: &self.config,
             seeds: self.config.seeds(),
             optimum_tolerance: OPTIMUM_TOLERANCE,

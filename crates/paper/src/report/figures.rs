@@ -18,18 +18,18 @@ const BLACK: Rgb = (0, 0, 0);
 impl Reproduction {
     pub(super) fn fig1(&self) -> String {
         let d = &self.setup.decomposition;
-        MapFigure::new(d, self.setup.map.start, self.setup.map.goal)
+        MapFigure::new(d, self.setup.map.start(), self.setup.map.goal())
             .title(format!(
                 "Fig. 1: map with MAKLINK graph ({} free links; 1–{} pinned, the paper's)",
                 d.links.len(),
-                self.setup.map.pinned_links.len()
+                self.setup.map.pinned_links().len()
             ))
             .to_svg()
     }
 
     pub(super) fn fig2(&self) -> String {
         let d = &self.setup.decomposition;
-        MapFigure::new(d, self.setup.map.start, self.setup.map.goal)
+        MapFigure::new(d, self.setup.map.start(), self.setup.map.goal())
             .title(format!(
                 "Fig. 2: network graph ({} edges between link midpoints, S and T)",
                 self.setup.network_edges.len()
@@ -47,19 +47,21 @@ impl Reproduction {
             .corridor
             .points_at(&best.p)
             .map_err(crate::ExperimentError::from)?;
-        Ok(MapFigure::new(&s.decomposition, s.map.start, s.map.goal)
-            .title("Fig. 4: Dijkstra path, RCPSO path and the global optimum")
-            .midpoints(false)
-            .dijkstra_path(s.dijkstra.points.clone(), s.dijkstra.length)
-            .optimized_path(
-                points,
-                format!(
-                    "RCPSO ω1, best of {} seeds (seed {}): {:.4}",
-                    self.config.runs, best.seed, best.length
-                ),
-            )
-            .global_path(s.global.points.clone(), s.global.length)
-            .to_svg())
+        Ok(
+            MapFigure::new(&s.decomposition, s.map.start(), s.map.goal())
+                .title("Fig. 4: Dijkstra path, RCPSO path and the global optimum")
+                .midpoints(false)
+                .dijkstra_path(s.dijkstra.points.clone(), s.dijkstra.length)
+                .optimized_path(
+                    points,
+                    format!(
+                        "RCPSO ω1, best of {} seeds (seed {}): {:.4}",
+                        self.config.runs, best.seed, best.length
+                    ),
+                )
+                .global_path(s.global.points.clone(), s.global.length)
+                .to_svg(),
+        )
     }
 
     pub(super) fn fig5(&self) -> Result<String, ReproduceError> {

@@ -26,13 +26,13 @@ fn legend_fits_between_title_and_map_for_any_number_of_paths() {
     let d = maklink::maklink(&map).unwrap();
     for titled in [false, true] {
         for n in 0..=8 {
-            let mut f = MapFigure::new(&d, map.start, map.goal);
+            let mut f = MapFigure::new(&d, map.start(), map.goal());
             if titled {
                 f = f.title("A title");
             }
             for k in 0..n {
                 f = f.path(
-                    vec![map.start, map.goal],
+                    vec![map.start(), map.goal()],
                     "#d62828",
                     Stroke::Solid,
                     format!("path {k}"),
@@ -98,9 +98,9 @@ fn link_label_boxes(svg: &str) -> Vec<(String, LabelBox)> {
 #[test]
 fn no_two_link_numbers_of_the_paper_map_overlap() {
     let (map, d) = paper_map();
-    let fig1 = MapFigure::new(&d, map.start, map.goal).title("Fig. 1");
-    let path = vec![map.start, Point::new(170.0, 245.0), map.goal];
-    let fig4 = MapFigure::new(&d, map.start, map.goal)
+    let fig1 = MapFigure::new(&d, map.start(), map.goal()).title("Fig. 1");
+    let path = vec![map.start(), Point::new(170.0, 245.0), map.goal()];
+    let fig4 = MapFigure::new(&d, map.start(), map.goal())
         .midpoints(false)
         .dijkstra_path(path.clone(), 1.0)
         .optimized_path(path, "RCPSO");
@@ -125,7 +125,7 @@ fn outlines_are_drawn_dashed_over_the_grown_obstacles() {
         Point::new(120.0, 100.0),
         Point::new(110.0, 120.0),
     ];
-    let svg = MapFigure::new(&d, map.start, map.goal)
+    let svg = MapFigure::new(&d, map.start(), map.goal())
         .outlines(vec![outline])
         .to_svg();
     let doc = roxmltree::Document::parse(&svg).unwrap();
@@ -144,14 +144,14 @@ fn outlines_are_drawn_dashed_over_the_grown_obstacles() {
         outline.attribute("points"),
         Some("230.00,550.00 270.00,550.00 250.00,510.00")
     );
-    let without = MapFigure::new(&d, map.start, map.goal).to_svg();
+    let without = MapFigure::new(&d, map.start(), map.goal()).to_svg();
     assert!(!without.contains("outline"));
 }
 
 #[test]
 fn the_scale_numbers_the_bounds_in_map_units() {
     let (map, d) = paper_map();
-    let svg = MapFigure::new(&d, map.start, map.goal).to_svg();
+    let svg = MapFigure::new(&d, map.start(), map.goal()).to_svg();
     let doc = roxmltree::Document::parse(&svg).unwrap();
     let axes = doc
         .descendants()
@@ -182,14 +182,14 @@ fn the_svg_is_well_formed_xml_whatever_the_map_is_called() {
     let map = Map::from_toml_str(&text, "named.toml", &MapOptions::default())
         .unwrap()
         .map;
-    let name = map.name.clone().unwrap();
+    let name = map.name().map(str::to_string).unwrap();
     assert_eq!(name, "a\u{1}b\u{1f}<&>");
     let d = maklink::maklink(&map).unwrap();
-    let svg = MapFigure::new(&d, map.start, map.goal)
+    let svg = MapFigure::new(&d, map.start(), map.goal())
         .title(format!("{name}: title"))
-        .dijkstra_path(vec![map.start, map.goal], 1.0)
+        .dijkstra_path(vec![map.start(), map.goal()], 1.0)
         .optimized_path(
-            vec![map.start, map.goal],
+            vec![map.start(), map.goal()],
             format!("{name} \"quoted\" 'too'"),
         )
         .to_svg();

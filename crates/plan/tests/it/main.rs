@@ -186,13 +186,13 @@ fn every_path_stays_in_free_space() {
                 ("global", &global.points),
             ] {
                 let what = format!("{algorithm:?} in the {corridor:?} corridor, {name}");
-                assert_eq!(points.first(), Some(&map.start), "{what}");
-                assert_eq!(points.last(), Some(&map.goal), "{what}");
+                assert_eq!(points.first(), Some(&map.start()), "{what}");
+                assert_eq!(points.last(), Some(&map.goal()), "{what}");
                 for p in points {
-                    assert!(map.bounds.contains(*p), "{what}: {p}");
+                    assert!(map.bounds().contains(*p), "{what}: {p}");
                 }
                 for w in points.windows(2) {
-                    for (i, o) in map.obstacles.iter().enumerate() {
+                    for (i, o) in map.obstacles().iter().enumerate() {
                         assert!(
                             !enters(w[0], w[1], o.polygon.vertices()),
                             "{what}: {} -> {} enters obstacle {i}",
@@ -203,7 +203,7 @@ fn every_path_stays_in_free_space() {
                 }
             }
             // The waypoints are merged: no two consecutive ones closer than the tolerance.
-            let tolerance = merge_tolerance(&map.bounds);
+            let tolerance = merge_tolerance(&map.bounds());
             for w in r.result.points.windows(2) {
                 assert!((w[1] - w[0]).norm() > tolerance);
             }

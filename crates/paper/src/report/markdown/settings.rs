@@ -15,7 +15,7 @@ impl Reproduction {
     pub(super) fn settings_md(&self, s: &mut String, info: &RunInfo) {
         let c = &self.config;
         let s0 = &self.setup;
-        let b = &s0.map.bounds;
+        let b = &s0.map.bounds();
         let _ = writeln!(s, "## Settings and assumptions\n");
         let _ = writeln!(
             s,
@@ -23,11 +23,11 @@ impl Reproduction {
              **Bounds [{}, {}] × [{}, {}]**: the paper prints none; this fits its figure, and every \
              number here is the same for any bounds from 350 to 400.",
             info.map_source,
-            s0.map.name.as_deref().unwrap_or("unnamed"),
-            s0.map.start.x,
-            s0.map.start.y,
-            s0.map.goal.x,
-            s0.map.goal.y,
+            s0.map.name().unwrap_or("unnamed"),
+            s0.map.start().x,
+            s0.map.start().y,
+            s0.map.goal().x,
+            s0.map.goal().y,
             b.min.x,
             b.max.x,
             b.min.y,
@@ -35,7 +35,7 @@ impl Reproduction {
         );
         let pinned: Vec<String> = s0
             .map
-            .pinned_links
+            .pinned_links()
             .iter()
             .enumerate()
             .map(|(i, l)| format!("{}: {} → {}", i + 1, pt(l.from), pt(l.to)))
