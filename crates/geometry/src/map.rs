@@ -274,6 +274,12 @@ impl Map {
         &self.pinned_links
     }
 
+    /// The file's obstacles before growing by the robot radius (cleaned of repeated and
+    /// collinear vertices), in file order: what a figure draws to show the clearance.
+    pub fn obstacles_as_given(&self) -> &[Polygon] {
+        &self.given
+    }
+
     /// The map as a spec of its own: obstacles as grown and merged, `robot_radius` 0
     /// (so that loading [`MapSpec::to_toml`] of it gives this map back).
     pub fn to_spec(&self) -> MapSpec {

@@ -12,7 +12,7 @@ mod xml;
 
 use std::fmt::Write as _;
 
-use rcpso_geometry::{Bounds, Decomposition, Point};
+use rcpso_geometry::{Bounds, Decomposition, Map, Point};
 
 use axes::Ticks;
 use labels::{LabelBox, Px, Scene};
@@ -91,6 +91,23 @@ impl<'a> MapFigure<'a> {
     pub fn network(mut self, edges: Vec<(Point, Point)>) -> Self {
         self.network = edges;
         self
+    }
+
+    /// The figure of `map` with its `decomposition`: start and goal, and, when the robot
+    /// has a radius, the obstacles as given drawn with the grown ones (see
+    /// [`MapFigure::outlines`]).
+    pub fn of_map(map: &Map, decomposition: &'a Decomposition) -> Self {
+        let figure = MapFigure::new(decomposition, map.start(), map.goal());
+        if map.robot_radius() > 0.0 {
+            let outlines = map
+                .obstacles_as_given()
+                .iter()
+                .map(|p| p.vertices().to_vec())
+                .collect();
+            figure.outlines(outlines)
+        } else {
+            figure
+        }
     }
 
     /// The obstacles as given, before growing by the robot's radius: drawn as thin dashed

@@ -36,7 +36,7 @@ pub(crate) fn run(args: Args) -> Result<(), Failure> {
             d.links.len(),
             d.cells.len()
         );
-        let figure = MapFigure::new(&d, map.start(), map.goal()).title(title);
+        let figure = MapFigure::of_map(&map, &d).title(title);
         let what = format!(
             "Fig. 1: the map, its {} free links numbered, their midpoints, start and goal",
             d.links.len()

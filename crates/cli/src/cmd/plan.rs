@@ -258,7 +258,7 @@ pub(crate) fn run(args: Args, given: &ArgMatches) -> Result<(), Failure> {
 
 fn figure(map: &Map, d: &Decomposition, r: &PlanRecord) -> String {
     let name = map.name().unwrap_or("map");
-    let mut f = MapFigure::new(d, map.start(), map.goal())
+    let mut f = MapFigure::of_map(map, d)
         .title(format!(
             "{name}: {} in the {} corridor",
             r.optimizer.label(),

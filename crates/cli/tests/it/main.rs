@@ -625,3 +625,21 @@ fn the_svg_is_well_formed_xml_whatever_the_map_is_called() {
         assert!(title.starts_with("ab<&>: "), "{cmd}: {title}");
     }
 }
+
+/// With a robot radius the figures draw the obstacles as given (dashed) with the grown
+/// ones, so clearance can be seen; without one there is nothing extra to draw.
+#[test]
+fn svg_shows_obstacles_as_given_when_grown() {
+    let dir = std::env::temp_dir().join(format!("rcpso-outlines-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for (map, outlines) in [("maps/merge.toml", true), ("maps/paper.toml", false)] {
+        let path = workspace().join(map);
+        for cmd in ["maklink", "plan"] {
+            let svg = dir.join(format!("{cmd}.svg"));
+            let o = rcpso(&[cmd, path.to_str().unwrap(), "--svg", svg.to_str().unwrap()]);
+            assert!(o.status.success(), "{cmd} {map}: {}", stderr(&o));
+            let text = std::fs::read_to_string(&svg).unwrap();
+            assert_eq!(text.contains(r#"class="outline""#), outlines, "{cmd} {map}");
+        }
+    }
+}
