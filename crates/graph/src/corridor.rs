@@ -1,7 +1,6 @@
 //! Corridors: the optimizers' problem, an ordered list of oriented links between a start
 //! and a goal, with one parameter `p_i` in `[0, 1]` per link.
 
-use multiversion::multiversion;
 use rcpso_geometry::Point;
 use serde::{Deserialize, Serialize};
 
@@ -10,34 +9,54 @@ use crate::error::CorridorError;
 /// Parameter vectors that [`Corridor::lengths_at_columns`] evaluates together.
 pub const BATCH_LANES: usize = 4;
 
-/// [`Corridor::lengths_at_columns`] for the first `lengths.len()` vectors of `ps` (a
-/// multiple of [`BATCH_LANES`]; `ps` holds `ps.len() / dimension` vectors), a group of
-/// lanes at a time. Compiled for SSE2 and for AVX2, chosen at run time by what the
-/// processor has: the same operations in the same order, so the same bits.
-#[multiversion(targets("x86_64+avx2"))]
-fn lengths_of_groups(corridor: &Corridor, ps: &[f64], lengths: &mut [f64]) {
-    let n = ps.len() / corridor.links.len().max(1);
-    for (group, out) in lengths.chunks_exact_mut(BATCH_LANES).enumerate() {
-        let first = group * BATCH_LANES;
-        let mut px = [corridor.start.x; BATCH_LANES];
-        let mut py = [corridor.start.y; BATCH_LANES];
-        let mut total = [0.0; BATCH_LANES];
-        for (j, &(a, b)) in corridor.links.iter().enumerate() {
-            let (ax, ay, ux, uy) = (a.x, a.y, b.x - a.x, b.y - a.y);
-            let t = &ps[j * n + first..j * n + first + BATCH_LANES];
-            // One small loop per operation: the shape the compiler vectorizes.
-            let qx: [f64; BATCH_LANES] = std::array::from_fn(|l| ax + ux * t[l]);
-            let qy: [f64; BATCH_LANES] = std::array::from_fn(|l| ay + uy * t[l]);
-            for l in 0..BATCH_LANES {
-                let (dx, dy) = (qx[l] - px[l], qy[l] - py[l]);
-                total[l] += (dx * dx + dy * dy).sqrt();
+/// Compiles the kernel `fn` that follows for SSE2 (x86-64's baseline) and AVX2, and picks
+/// the clone at run time by what the processor has; with the crate feature
+/// `static-dispatch`, at compile time from the build's target features instead (SSE2 in
+/// a plain build, AVX2 with `RUSTFLAGS="-C target-feature=+avx2"`): how CI runs the clone
+/// this processor would not pick.
+macro_rules! corridor_kernel {
+    ($dispatcher:literal, $kernel:item) => {
+        #[multiversion::multiversion(targets("x86_64+avx2"), dispatcher = $dispatcher)]
+        $kernel
+    };
+    ($kernel:item) => {
+        #[cfg(not(feature = "static-dispatch"))]
+        corridor_kernel!("default", $kernel);
+        #[cfg(feature = "static-dispatch")]
+        corridor_kernel!("static", $kernel);
+    };
+}
+
+corridor_kernel! {
+    /// [`Corridor::lengths_at_columns`] for the first `lengths.len()` vectors of `ps` (a
+    /// multiple of [`BATCH_LANES`]; `ps` holds `ps.len() / dimension` vectors), a group of
+    /// lanes at a time. Compiled for SSE2 and for AVX2, chosen at run time by what the
+    /// processor has ([`corridor_kernel!`]): the same operations in the same order, so the
+    /// same bits.
+    fn lengths_of_groups(corridor: &Corridor, ps: &[f64], lengths: &mut [f64]) {
+        let n = ps.len() / corridor.links.len().max(1);
+        for (group, out) in lengths.chunks_exact_mut(BATCH_LANES).enumerate() {
+            let first = group * BATCH_LANES;
+            let mut px = [corridor.start.x; BATCH_LANES];
+            let mut py = [corridor.start.y; BATCH_LANES];
+            let mut total = [0.0; BATCH_LANES];
+            for (j, &(a, b)) in corridor.links.iter().enumerate() {
+                let (ax, ay, ux, uy) = (a.x, a.y, b.x - a.x, b.y - a.y);
+                let t = &ps[j * n + first..j * n + first + BATCH_LANES];
+                // One small loop per operation: the shape the compiler vectorizes.
+                let qx: [f64; BATCH_LANES] = std::array::from_fn(|l| ax + ux * t[l]);
+                let qy: [f64; BATCH_LANES] = std::array::from_fn(|l| ay + uy * t[l]);
+                for l in 0..BATCH_LANES {
+                    let (dx, dy) = (qx[l] - px[l], qy[l] - py[l]);
+                    total[l] += (dx * dx + dy * dy).sqrt();
+                }
+                px = qx;
+                py = qy;
             }
-            px = qx;
-            py = qy;
-        }
-        for l in 0..BATCH_LANES {
-            let (dx, dy) = (corridor.goal.x - px[l], corridor.goal.y - py[l]);
-            out[l] = total[l] + (dx * dx + dy * dy).sqrt();
+            for l in 0..BATCH_LANES {
+                let (dx, dy) = (corridor.goal.x - px[l], corridor.goal.y - py[l]);
+                out[l] = total[l] + (dx * dx + dy * dy).sqrt();
+            }
         }
     }
 }
@@ -287,6 +306,33 @@ mod tests {
         let mut lengths = [0.0; 5];
         assert_eq!(straight.lengths_at_columns(&[], &mut lengths), Ok(()));
         assert_eq!(lengths, [5.0; 5]);
+    }
+
+    corridor_kernel! {
+        /// The clone [`lengths_of_groups`] picks, dispatched the same way.
+        fn selected_clone() -> &'static str {
+            multiversion::target::match_target! {
+                "x86_64+avx2" => "avx2",
+                _ => "sse2",
+            }
+        }
+    }
+
+    /// The corridor kernel runs AVX2 if the processor has it, or with `static-dispatch`
+    /// if the build enables it (SSE2 in a plain build). `--nocapture` shows it.
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn the_kernel_runs_the_expected_clone() {
+        let avx2 = if cfg!(feature = "static-dispatch") {
+            cfg!(target_feature = "avx2")
+        } else {
+            std::arch::is_x86_feature_detected!("avx2")
+        };
+        #[allow(clippy::print_stdout)]
+        {
+            println!("the corridor kernel runs the {} clone", selected_clone());
+        }
+        assert_eq!(selected_clone(), if avx2 { "avx2" } else { "sse2" });
     }
 
     #[test]
