@@ -14,7 +14,10 @@ pub const DEFAULT_W_MAX: f64 = 0.9;
 /// How the inertia weight ω of Eq. 1 varies with the iteration `t = 1, ..., iter_max`.
 ///
 /// The paper gives ω1 = 0.28 but no ω_min or ω_max; [`DEFAULT_W_MIN`] = 0.1 and
-/// [`DEFAULT_W_MAX`] = 0.9 are our assumption (see the crate documentation for why).
+/// [`DEFAULT_W_MAX`] = 0.9 are our assumption: 0.9 is Shi and Eberhart's classic upper
+/// weight, the range brackets ω1, and on the paper's nine-link corridor it brings every
+/// one of 30 seeds to the exact optimum with both schedules (`docs/optimizer-choices.md`
+/// in the repository has the alternatives measured).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Inertia {

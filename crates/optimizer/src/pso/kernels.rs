@@ -5,7 +5,7 @@
 //! through one coordinate's particles at a time in blocks ([`walk_blocks`]): the global
 //! best and the bounds are then plain numbers and the particles vector lanes. The
 //! kernels are compiled for SSE2, AVX2 and AVX-512 and chosen at run time
-//! ([`simd_kernel!`]); every clone does the same IEEE operations in the same order (Rust
+//! (`simd_kernel!`); every clone does the same IEEE operations in the same order (Rust
 //! never fuses multiply-adds on its own), so every clone gives the same bits.
 
 /// Compiles the kernel `fn` that follows for SSE2 (x86-64's baseline), AVX2 and AVX-512,

@@ -52,7 +52,7 @@ pub struct ParticleSwarm {
     gb_cost: f64,
     child: Vec<f64>,
     child_cost: Vec<f64>,
-    /// Which particles [`keep_better`](super::kernels::keep_better) found better than their personal best: all ones
+    /// Which particles [`keep_better`] found better than their personal best: all ones
     /// or all zeros.
     wins: Vec<u64>,
     /// Eq. 1's `c1·r1` and `c2·r2`: one per particle ([`RandomFactors::PerParticle`])
