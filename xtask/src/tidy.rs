@@ -32,7 +32,6 @@ pub(crate) const MAX_LINES: usize = 900;
 /// at or under the limit or gone, so the list only shrinks.
 const TOO_LONG: &[&str] = &[
     "crates/geometry/tests/it/map.rs",
-    "crates/optimizer/src/pso.rs",
 ];
 
 /// A broken rule: `path:line: rule: what`.
