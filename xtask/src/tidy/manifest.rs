@@ -156,8 +156,8 @@ pub(crate) fn read_graph(path: &str, architecture: &str) -> Result<Graph, Violat
 }
 
 /// The violations of the dependency rules: every package is in `graph` (or free), every
-/// package in `graph` exists, a package's [dependencies] and [build-dependencies] on
-/// workspace packages are allowed by `graph`, its [dev-dependencies] too unless on
+/// package in `graph` exists, a package's `[dependencies]` and `[build-dependencies]` on
+/// workspace packages are allowed by `graph`, its `[dev-dependencies]` too unless on
 /// `rcpso-reference`, and every edge stated is one a Cargo.toml uses.
 pub(crate) fn check_graph(path: &str, graph: &Graph, packages: &[Package]) -> Vec<Violation> {
     let names: BTreeSet<&str> = packages.iter().map(|p| p.name.as_str()).collect();
