@@ -123,10 +123,12 @@ pub fn variants(
         ("arithmetic", CrossoverOperator::Arithmetic),
         ("uniform", CrossoverOperator::Uniform),
         ("BLX-α, α = 0.5", CrossoverOperator::Blend { alpha: 0.5 }),
+        ("BLX-α, α = 0.7", CrossoverOperator::Blend { alpha: 0.7 }),
         (
             "BLX-α, α = 1 (ours)",
             CrossoverOperator::Blend { alpha: 1.0 },
         ),
+        ("BLX-α, α = 1.5", CrossoverOperator::Blend { alpha: 1.5 }),
         ("BLX-α, α = 2", CrossoverOperator::Blend { alpha: 2.0 }),
     ] {
         for (partner_name, partner) in [
