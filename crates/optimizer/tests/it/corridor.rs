@@ -3,26 +3,11 @@
 
 use rcpso_optimizer::{LegProblem, Problem};
 
-/// S, the start.
-pub const START: [f64; 2] = [15.0, 335.0];
-/// T, the target.
-pub const GOAL: [f64; 2] = [315.0, 35.0];
-/// The nine free links in path order, oriented as the paper's p (`from`, `to`).
-pub const LINKS: [([f64; 2], [f64; 2]); 9] = [
-    ([40.0, 288.0], [238.0, 311.0]),
-    ([66.0, 288.0], [238.0, 311.0]),
-    ([115.0, 275.0], [238.0, 311.0]),
-    ([170.0, 245.0], [212.0, 248.0]),
-    ([212.0, 248.0], [170.0, 170.0]),
-    ([234.0, 190.0], [170.0, 170.0]),
-    ([234.0, 190.0], [210.0, 170.0]),
-    ([183.0, 106.0], [234.0, 111.0]),
-    ([183.0, 45.0], [296.0, 111.0]),
-];
-/// Exact optimum over these links (reference doc).
-pub const EXACT_OPTIMUM: f64 = 439.0011;
-/// Best path on the 0.1 grid (reference doc).
-pub const GRID_OPTIMUM: f64 = 440.2328;
+/// S, T and the nine free links in path order, oriented as the paper's p (`from`,
+/// `to`), from the one home of the reference data.
+pub use rcpso_reference::reconstructed::{
+    EXACT_OPTIMUM, GOAL, GRID_OPTIMUM, NINE_LINKS as LINKS, START,
+};
 
 /// Path length S -> from_i + (to_i - from_i) p_i -> ... -> T.
 #[derive(Debug, Clone)]

@@ -1,8 +1,11 @@
 //! The length at the printed p of every row of Tables I and II, as the reference doc
-//! computes it. Each test is named after the published number it guards.
+//! computes it. Each test is named after the published number it guards and states the
+//! expected length itself (that number is the point of the test); the printed p vectors
+//! come from `rcpso-reference`.
 
 use crate::corridor::{Corridor, GRID_OPTIMUM};
 use rcpso_optimizer::{LegProblem, Problem};
+use rcpso_reference::published::{TABLE_I, TABLE_II};
 
 /// The reference doc gives these lengths to 4 decimals.
 fn assert_length(p: [f64; 9], expected: f64) {
@@ -18,58 +21,41 @@ fn assert_length(p: [f64; 9], expected: f64) {
 
 #[test]
 fn published_507_692_dijkstra_row() {
-    assert_length([0.5; 9], 507.6919);
+    assert_length(TABLE_II[0].p, 507.6919);
 }
 
 #[test]
 fn published_439_249_rcpso_w1_row() {
-    assert_length(
-        [0.237, 0.143, 0.018, 0.0, 0.489, 0.445, 0.999, 1.0, 0.646],
-        439.2458,
-    );
+    assert_length(TABLE_I[0].p, 439.2458);
 }
 
 #[test]
 fn published_439_248_rcpso_table_ii_row() {
     // Table II prints p7 = 1 where Table I prints 0.999; both round to 439.2458.
-    assert_length(
-        [0.237, 0.143, 0.018, 0.0, 0.489, 0.445, 1.0, 1.0, 0.646],
-        439.2458,
-    );
+    assert_length(TABLE_II[3].p, 439.2458);
 }
 
 #[test]
 fn published_439_486_rcpso_w2_row() {
-    assert_length(
-        [0.254, 0.164, 0.029, 0.0, 0.498, 0.441, 0.999, 0.997, 0.636],
-        439.4866,
-    );
+    assert_length(TABLE_I[1].p, 439.4866);
 }
 
 #[test]
 fn published_439_824_rcpso_w3_row() {
     // 439.7971 at the printed (3-decimal) p; the paper's 439.824 is from unrounded p.
-    assert_length(
-        [0.279, 0.182, 0.071, 0.007, 0.549, 0.457, 0.999, 1.0, 0.664],
-        439.7971,
-    );
+    assert_length(TABLE_I[2].p, 439.7971);
 }
 
 #[test]
 fn published_460_180_basic_pso_row() {
-    assert_length(
-        [
-            0.330, 0.247, 0.182, 0.555, 0.364, 0.229, 0.458, 0.865, 0.609,
-        ],
-        460.2003,
-    );
+    assert_length(TABLE_II[1].p, 460.2003);
 }
 
 #[test]
 fn published_440_233_acs_row() {
     // The ACS row comes from another paper that orients link 7 the other way: its p7 = 0
     // is our p7 = 1.
-    let printed = [0.2, 0.1, 0.0, 0.0, 0.5, 0.5, 0.0, 1.0, 0.7];
+    let printed = TABLE_II[2].p;
     assert_length(printed, 476.2581);
     let mut ours = printed;
     ours[6] = 1.0 - printed[6];

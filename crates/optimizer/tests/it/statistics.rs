@@ -7,8 +7,8 @@ use rcpso_optimizer::{AcsConfig, Inertia, PsoConfig, RandomFactors, acs, pso};
 
 /// Seeds 0..30.
 pub const SEEDS: u64 = 30;
-/// The published RCPSO length.
-const PUBLISHED_RCPSO: f64 = 439.25;
+/// The published RCPSO length, as the abstract rounds it.
+const PUBLISHED_RCPSO: f64 = rcpso_reference::published::RCPSO_ABSTRACT;
 
 /// Median, min and max of a sample.
 #[derive(Debug, Clone, Copy)]
@@ -126,7 +126,10 @@ fn basic_pso_median_is_worse_than_rcpso() {
     // Premature convergence, like the paper's 460.18: clearly above the optimum.
     assert!(basic.median > EXACT_OPTIMUM + 1.0, "{basic:?}");
     // Still an optimization: better than the Dijkstra path (all p = 0.5).
-    assert!(basic.max < 507.6919, "{basic:?}");
+    assert!(
+        basic.max < rcpso_reference::reconstructed::DIJKSTRA_LENGTH,
+        "{basic:?}"
+    );
 }
 
 #[test]
