@@ -7,7 +7,7 @@ use rcpso_geometry::{Decomposition, Map};
 use rcpso_graph::{
     Corridor, GlobalPath, NetworkPath, dijkstra_path, exact_corridor, global_shortest_path,
 };
-use rcpso_optimizer::{Trace, acs, pso};
+use rcpso_optimizer::{Iteration, Observer, acs, pso};
 
 use crate::error::PlanningError;
 use crate::problem::CorridorProblem;
@@ -90,18 +90,18 @@ pub fn optimize(
     let (p, evaluations, trace) = match settings.algorithm {
         // Start and goal share a cell: the straight segment is the answer, nothing to
         // optimize.
-        _ if corridor.dimension() == 0 => (Vec::new(), 0, Trace::default()),
+        _ if corridor.dimension() == 0 => (Vec::new(), 0, Curves::default()),
         Algorithm::Exact => {
             let optimum = exact_corridor(corridor)?;
-            (optimum.p, 0, Trace::default())
+            (optimum.p, 0, Curves::default())
         }
         Algorithm::Rcpso | Algorithm::Pso => {
-            let mut trace = Trace::with_capacity(settings.pso.iterations);
+            let mut trace = Curves::with_capacity(settings.pso.iterations);
             let outcome = pso(&problem, &settings.swarm(), settings.seed, &mut trace)?;
             (outcome.best_position, outcome.evaluations, trace)
         }
         Algorithm::Acs => {
-            let mut trace = Trace::with_capacity(settings.acs.iterations);
+            let mut trace = Curves::with_capacity(settings.acs.iterations);
             let outcome = acs(&problem, &settings.acs, settings.seed, &mut trace)?;
             (outcome.best_position, outcome.evaluations, trace)
         }
@@ -123,4 +123,36 @@ pub fn optimize(
             d: trace.d,
         },
     ))
+}
+
+/// What a planning run records of each iteration: the best length so far, E and D. It
+/// does not ask for the population's mean and deviation, which the record does not hold,
+/// so the optimizer skips computing them (a pass over the swarm's costs per iteration).
+#[derive(Debug, Default)]
+struct Curves {
+    best: Vec<f64>,
+    e: Vec<f64>,
+    d: Vec<f64>,
+}
+
+impl Curves {
+    fn with_capacity(iterations: usize) -> Self {
+        Curves {
+            best: Vec::with_capacity(iterations),
+            e: Vec::with_capacity(iterations),
+            d: Vec::with_capacity(iterations),
+        }
+    }
+}
+
+impl Observer for Curves {
+    fn observe(&mut self, it: &Iteration<'_>) {
+        self.best.push(it.best_cost);
+        self.e.push(it.e);
+        self.d.push(it.d);
+    }
+
+    fn wants_population(&self) -> bool {
+        false
+    }
 }
