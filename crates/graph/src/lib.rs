@@ -33,7 +33,7 @@
 //!     Point::new(6.0, 2.0),
 //!     Point::new(6.0, 4.0),
 //!     Point::new(4.0, 4.0),
-//! ]);
+//! ])?;
 //! let decomposition = decompose(&bounds, &[square], &[])?;
 //! let (start, goal) = (Point::new(1.0, 3.0), Point::new(9.0, 3.0));
 //!
