@@ -254,31 +254,34 @@ mod tests {
 
     #[test]
     fn batch_lengths_equal_single_lengths_bit_for_bit() {
+        use rcpso_reference::reconstructed::{GOAL, NINE_LINKS, START};
+        let point = |[x, y]: [f64; 2]| pt(x, y);
+        // The paper's corridor: its nine links.
         let c = Corridor::new(
-            pt(15.0, 335.0),
-            pt(315.0, 35.0),
-            vec![
-                (pt(40.0, 288.0), pt(238.0, 311.0)),
-                (pt(170.0, 245.0), pt(212.0, 248.0)),
-                (pt(212.0, 248.0), pt(170.0, 170.0)),
-            ],
+            point(START),
+            point(GOAL),
+            NINE_LINKS
+                .iter()
+                .map(|&(from, to)| (point(from), point(to)))
+                .collect(),
         );
+        let dimension = NINE_LINKS.len();
         // Every row count from 0 to 3 full blocks plus a remainder of each size.
         for rows in 0..=3 * BATCH_LANES + BATCH_LANES - 1 {
-            let ps: Vec<f64> = (0..rows * 3)
+            let ps: Vec<f64> = (0..rows * dimension)
                 .map(|i| ((i as f64 * 0.618_034) % 1.3) - 0.15)
                 .collect();
             let mut lengths = vec![f64::NAN; rows];
             assert_eq!(c.lengths_at_columns(&ps, &mut lengths), Ok(()));
             for (i, l) in lengths.iter().enumerate() {
-                let p = [ps[i], ps[rows + i], ps[2 * rows + i]];
+                let p: Vec<f64> = (0..dimension).map(|k| ps[k * rows + i]).collect();
                 assert_eq!(c.length_at(&p).map(f64::to_bits), Ok(l.to_bits()));
             }
         }
         assert_eq!(
             c.lengths_at_columns(&[0.5; 5], &mut [0.0; 2]),
             Err(CorridorError::Dimension {
-                expected: 6,
+                expected: 2 * dimension,
                 got: 5
             })
         );

@@ -17,14 +17,16 @@
 //! ```
 //! use rcpso_plan::geometry::{Map, maklink, map::MapOptions};
 //! use rcpso_plan::{PlanSettings, plan};
+//! // The paper's reference numbers (rcpso-reference, a dev-dependency here).
+//! use rcpso_reference::reconstructed::{DIJKSTRA_LENGTH, EXACT_OPTIMUM, TOLERANCE};
 //!
 //! let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../maps/paper.toml");
 //! let text = std::fs::read_to_string(path)?;
 //! let map = Map::from_toml_str(&text, "maps/paper.toml", &MapOptions::default())?.map;
 //! let decomposition = maklink::maklink(&map)?;
 //! let record = plan(&map, &decomposition, &PlanSettings::default())?;
-//! assert!((record.dijkstra.length - 507.6919).abs() < 1e-4);
-//! assert!((record.corridor_optimum - 439.0011).abs() < 1e-4);
+//! assert!((record.dijkstra.length - DIJKSTRA_LENGTH).abs() < TOLERANCE);
+//! assert!((record.corridor_optimum - EXACT_OPTIMUM).abs() < TOLERANCE);
 //! assert!(record.result.length - record.corridor_optimum < 1e-3);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
@@ -36,19 +38,22 @@
 //! use rcpso_plan::geometry::{Map, maklink, map::MapOptions};
 //! use rcpso_plan::graph::{dijkstra_path, exact_corridor, global_shortest_path};
 //! use rcpso_plan::optimizer::{PsoConfig, pso};
+//! use rcpso_reference::reconstructed::{
+//!     DIJKSTRA_LENGTH, EXACT_OPTIMUM, GLOBAL_OPTIMUM, LINKS_PINNED, TOLERANCE,
+//! };
 //!
 //! let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../maps/paper.toml");
 //! let text = std::fs::read_to_string(path)?;
 //! let map = Map::from_toml_str(&text, "maps/paper.toml", &MapOptions::default())?.map;
 //! let decomposition = maklink::maklink(&map)?;
-//! assert_eq!(decomposition.links.len(), 25);
+//! assert_eq!(decomposition.links.len(), LINKS_PINNED);
 //!
 //! let dijkstra = dijkstra_path(&decomposition, map.start(), map.goal())?;
-//! assert!((dijkstra.length - 507.6919).abs() < 1e-4);
+//! assert!((dijkstra.length - DIJKSTRA_LENGTH).abs() < TOLERANCE);
 //! let exact = exact_corridor(&dijkstra.corridor)?;
-//! assert!((exact.length - 439.0011).abs() < 1e-4);
+//! assert!((exact.length - EXACT_OPTIMUM).abs() < TOLERANCE);
 //! let global = global_shortest_path(&decomposition, map.start(), map.goal())?;
-//! assert!((global.length - 437.7698).abs() < 1e-4);
+//! assert!((global.length - GLOBAL_OPTIMUM).abs() < TOLERANCE);
 //!
 //! let problem = CorridorProblem::new(&dijkstra.corridor);
 //! let rcpso = pso(&problem, &PsoConfig::rcpso(), 0, &mut ())?;

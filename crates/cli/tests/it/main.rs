@@ -3,6 +3,11 @@
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
+use rcpso_reference::reconstructed::{
+    DIJKSTRA_LENGTH, EXACT_OPTIMUM, GLOBAL_OPTIMUM, GOAL, LINKS_PINNED, NINE_LINKS, START,
+    TOLERANCE,
+};
+
 fn rcpso(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_rcpso"))
         .args(args)
@@ -40,7 +45,8 @@ fn check_paper_map() {
         out.contains("6 (0 merged from several), 23 vertices"),
         "{out}"
     );
-    assert!(out.contains("pinned links: 9"), "{out}");
+    let pinned = format!("pinned links: {}", NINE_LINKS.len());
+    assert!(out.contains(&pinned), "{out}");
 }
 
 #[test]
@@ -49,10 +55,13 @@ fn maklink_json_has_the_documented_shape() {
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let links = v["links"].as_array().unwrap();
-    assert_eq!(links.len(), 25);
-    assert_eq!(links[0]["from"], serde_json::json!([40.0, 288.0]));
-    assert_eq!(links[0]["to"], serde_json::json!([238.0, 311.0]));
-    assert_eq!(links[0]["kind"], "pinned");
+    assert_eq!(links.len(), LINKS_PINNED);
+    // The nine pinned links first, as the map gives them.
+    for (link, (from, to)) in links.iter().zip(NINE_LINKS) {
+        assert_eq!(link["from"], serde_json::json!(from));
+        assert_eq!(link["to"], serde_json::json!(to));
+        assert_eq!(link["kind"], "pinned");
+    }
     let kinds: Vec<&str> = links.iter().map(|l| l["kind"].as_str().unwrap()).collect();
     assert!(kinds.contains(&"wall") && kinds.contains(&"obstacle"));
     assert_eq!(v["obstacles"].as_array().unwrap().len(), 6);
@@ -67,7 +76,11 @@ fn maklink_svg_draws_every_link() {
     assert!(o.status.success(), "{}", stderr(&o));
     let text = std::fs::read_to_string(&svg).unwrap();
     assert!(text.starts_with("<svg"));
-    assert_eq!(text.matches("<line").count(), 25, "one line per link");
+    assert_eq!(
+        text.matches("<line").count(),
+        LINKS_PINNED,
+        "one line per link"
+    );
     assert_eq!(
         text.matches("<polygon").count(),
         7,
@@ -168,16 +181,19 @@ fn plan_json_reproduces_the_paper_numbers() {
     assert_eq!(v["corridor"], "dijkstra");
     assert_eq!(v["optimizer"], "exact");
     let dijkstra = v["dijkstra"]["length"].as_f64().unwrap();
-    assert!((dijkstra - 507.6919).abs() < 1e-3, "{dijkstra}");
-    assert_eq!(v["dijkstra"]["links"].as_array().unwrap().len(), 9);
+    assert!((dijkstra - DIJKSTRA_LENGTH).abs() < TOLERANCE, "{dijkstra}");
+    assert_eq!(
+        v["dijkstra"]["links"].as_array().unwrap().len(),
+        NINE_LINKS.len()
+    );
     let exact = v["result"]["length"].as_f64().unwrap();
-    assert!((exact - 439.0011).abs() < 5e-4, "{exact}");
+    assert!((exact - EXACT_OPTIMUM).abs() < TOLERANCE, "{exact}");
     let points = v["result"]["points"].as_array().unwrap();
-    assert_eq!(points[0], serde_json::json!([15.0, 335.0]));
-    assert_eq!(points[points.len() - 1], serde_json::json!([315.0, 35.0]));
-    assert_eq!(v["result"]["p"].as_array().unwrap().len(), 9);
+    assert_eq!(points[0], serde_json::json!(START));
+    assert_eq!(points[points.len() - 1], serde_json::json!(GOAL));
+    assert_eq!(v["result"]["p"].as_array().unwrap().len(), NINE_LINKS.len());
     let global = v["global"]["length"].as_f64().unwrap();
-    assert!((global - 437.7698).abs() < 5e-4, "{global}");
+    assert!((global - GLOBAL_OPTIMUM).abs() < TOLERANCE, "{global}");
 }
 
 #[test]
@@ -207,7 +223,7 @@ fn plan_with_each_optimizer_reports_convergence_and_statistics() {
         let length = v["result"]["length"].as_f64().unwrap();
         let optimum = v["corridor_optimum"].as_f64().unwrap();
         assert!(
-            length >= optimum - 1e-9 && length < 507.7,
+            length >= optimum - 1e-9 && length < DIJKSTRA_LENGTH,
             "{optimizer}: {length}"
         );
     }
@@ -238,8 +254,8 @@ fn plan_random_factors_per_coordinate_differ_and_reach_439_0011() {
     };
     let (coordinate, coordinate_curve) = length("per-coordinate");
     let (particle, particle_curve) = length("per-particle");
-    assert!((coordinate - 439.0011).abs() < 1e-3, "{coordinate}");
-    assert!((particle - 439.0011).abs() < 1e-3, "{particle}");
+    assert!((coordinate - EXACT_OPTIMUM).abs() < 1e-3, "{coordinate}");
+    assert!((particle - EXACT_OPTIMUM).abs() < 1e-3, "{particle}");
     assert_ne!(coordinate_curve, particle_curve);
     let o = rcpso(&["plan", "maps/paper.toml", "--random-factors", "per-link"]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
@@ -325,6 +341,8 @@ fn plan_text_lists_the_waypoints_rounded() {
     let o = plan_on_paper(&["--optimizer", "exact"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let out = stdout(&o);
+    // Stated here on purpose: this test guards the printed text, the number with it.
+    assert_eq!(format!("{EXACT_OPTIMUM:.4}"), "439.0011");
     assert!(
         out.contains("  path:       439.0011 through 11 waypoints\n"),
         "{out}"
@@ -390,12 +408,12 @@ fn plan_global_corridor_reaches_the_global_optimum_with_merged_waypoints() {
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let length = v["result"]["length"].as_f64().unwrap();
-    assert!((length - 437.7698).abs() < 5e-4, "{length}");
+    assert!((length - GLOBAL_OPTIMUM).abs() < TOLERANCE, "{length}");
     let p = v["result"]["p"].as_array().unwrap().len();
     let points: Vec<[f64; 2]> = serde_json::from_value(v["result"]["points"].clone()).unwrap();
     assert_eq!(points.len(), p + 1, "one of p + 2 points merged");
-    assert_eq!(points[0], [15.0, 335.0]);
-    assert_eq!(points[points.len() - 1], [315.0, 35.0]);
+    assert_eq!(points[0], START);
+    assert_eq!(points[points.len() - 1], GOAL);
     let tolerance = 1e-6 * 360f64.hypot(360.0);
     for w in points.windows(2) {
         assert!(distance(w[0], w[1]) > tolerance, "{w:?}");

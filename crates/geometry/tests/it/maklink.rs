@@ -3,6 +3,10 @@
 use rcpso_geometry::maklink::{Decomposition, decompose};
 use rcpso_geometry::polygon::Location;
 use rcpso_geometry::{Bounds, LinkKind, PinnedLink, Point, Polygon};
+use rcpso_reference::Xy;
+use rcpso_reference::reconstructed::{
+    BOUNDS, LINKS_PINNED, LINKS_UNPINNED, NINE_LINKS, OTHER_LINKS,
+};
 
 fn pt(x: f64, y: f64) -> Point {
     Point::new(x, y)
@@ -31,52 +35,27 @@ fn paper_obstacles() -> Vec<Polygon> {
 }
 
 fn paper_bounds() -> Bounds {
+    let [min, max] = BOUNDS;
     Bounds {
-        min: pt(0., 0.),
-        max: pt(360., 360.),
+        min: point(min),
+        max: point(max),
     }
 }
 
-/// The nine links of the paper's Dijkstra path (reference doc), oriented as its p.
-fn paper_pinned() -> Vec<PinnedLink> {
-    [
-        ((40., 288.), (238., 311.)),
-        ((66., 288.), (238., 311.)),
-        ((115., 275.), (238., 311.)),
-        ((170., 245.), (212., 248.)),
-        ((212., 248.), (170., 170.)),
-        ((234., 190.), (170., 170.)),
-        ((234., 190.), (210., 170.)),
-        ((183., 106.), (234., 111.)),
-        ((183., 45.), (296., 111.)),
-    ]
-    .iter()
-    .map(|&((a, b), (c, d))| PinnedLink {
-        from: pt(a, b),
-        to: pt(c, d),
-    })
-    .collect()
+fn point([x, y]: Xy) -> Point {
+    pt(x, y)
 }
 
-/// The other sixteen links of the reference doc's 25-link graph.
-const REFERENCE_OTHER_16: [((f64, f64), (f64, f64)); 16] = [
-    ((0., 151.), (40., 151.)),
-    ((0., 288.), (40., 288.)),
-    ((183., 106.), (190., 150.)),
-    ((183., 0.), (183., 45.)),
-    ((90., 0.), (90., 45.)),
-    ((123., 163.), (170., 170.)),
-    ((238., 311.), (238., 360.)),
-    ((66., 288.), (115., 275.)),
-    ((66., 151.), (90., 106.)),
-    ((66., 151.), (123., 163.)),
-    ((212., 248.), (258., 205.)),
-    ((296., 137.), (360., 137.)),
-    ((296., 111.), (360., 111.)),
-    ((258., 205.), (274., 268.)),
-    ((66., 151.), (95., 214.)),
-    ((274., 268.), (360., 268.)),
-];
+/// The nine links of the paper's Dijkstra path, oriented as its p.
+fn paper_pinned() -> Vec<PinnedLink> {
+    NINE_LINKS
+        .iter()
+        .map(|&(from, to)| PinnedLink {
+            from: point(from),
+            to: point(to),
+        })
+        .collect()
+}
 
 fn unordered(a: Point, b: Point) -> [(i64, i64); 2] {
     let mut e = [(a.x as i64, a.y as i64), (b.x as i64, b.y as i64)];
@@ -87,20 +66,20 @@ fn unordered(a: Point, b: Point) -> [(i64, i64); 2] {
 #[test]
 fn paper_map_gives_the_reference_25_links() {
     let d = decompose(&paper_bounds(), &paper_obstacles(), &paper_pinned()).unwrap();
-    assert_eq!(d.links.len(), 25);
+    assert_eq!(d.links.len(), LINKS_PINNED);
     for (link, pin) in d.links.iter().zip(paper_pinned()) {
         assert_eq!(
             (link.from, link.to, link.kind),
             (pin.from, pin.to, LinkKind::Pinned)
         );
     }
-    let mut ours: Vec<_> = d.links[9..]
+    let mut ours: Vec<_> = d.links[NINE_LINKS.len()..]
         .iter()
         .map(|l| unordered(l.from, l.to))
         .collect();
-    let mut reference: Vec<_> = REFERENCE_OTHER_16
+    let mut reference: Vec<_> = OTHER_LINKS
         .iter()
-        .map(|&((a, b), (c, d))| unordered(pt(a, b), pt(c, d)))
+        .map(|&(a, b)| unordered(point(a), point(b)))
         .collect();
     ours.sort();
     reference.sort();
@@ -110,8 +89,11 @@ fn paper_map_gives_the_reference_25_links() {
 
 #[test]
 fn paper_map_without_pins_gives_23_links() {
+    // Stated here on purpose: this test guards this number.
+    let expected = 23;
+    assert_eq!(expected, LINKS_UNPINNED);
     let d = decompose(&paper_bounds(), &paper_obstacles(), &[]).unwrap();
-    assert_eq!(d.links.len(), 23);
+    assert_eq!(d.links.len(), expected);
     check_invariants(&d);
 }
 
@@ -448,10 +430,7 @@ fn a_pinned_link_along_a_wall_is_refused() {
 #[test]
 fn a_pinned_link_given_twice_crosses_the_first() {
     use rcpso_geometry::maklink::{MaklinkError, PinnedLinkProblem};
-    let pin = PinnedLink {
-        from: pt(40., 288.),
-        to: pt(238., 311.),
-    };
+    let pin = paper_pinned()[0];
     let err = decompose(&paper_bounds(), &paper_obstacles(), &[pin, pin]).unwrap_err();
     assert!(
         matches!(err, MaklinkError::Pinned(e) if e.index == 1 && e.problem == PinnedLinkProblem::Crosses { other: 0 }),
@@ -461,22 +440,18 @@ fn a_pinned_link_given_twice_crosses_the_first() {
 
 #[test]
 fn far_from_the_origin_the_paper_map_still_gives_23_links() {
-    let shift = |p: &Polygon| {
-        Polygon::new(
-            p.vertices()
-                .iter()
-                .map(|v| pt(v.x + 5e11, v.y + 5e11))
-                .collect(),
-        )
-        .unwrap()
-    };
-    let obstacles: Vec<Polygon> = paper_obstacles().iter().map(shift).collect();
+    let shift = |v: Point| pt(v.x + 5e11, v.y + 5e11);
+    let obstacles: Vec<Polygon> = paper_obstacles()
+        .iter()
+        .map(|p| Polygon::new(p.vertices().iter().copied().map(shift).collect()).unwrap())
+        .collect();
+    let paper = paper_bounds();
     let bounds = Bounds {
-        min: pt(5e11, 5e11),
-        max: pt(5e11 + 360., 5e11 + 360.),
+        min: shift(paper.min),
+        max: shift(paper.max),
     };
     let d = decompose(&bounds, &obstacles, &[]).unwrap();
-    assert_eq!(d.links.len(), 23);
+    assert_eq!(d.links.len(), LINKS_UNPINNED);
     check_invariants(&d);
 }
 

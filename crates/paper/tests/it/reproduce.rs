@@ -12,6 +12,9 @@ use rcpso_paper::reproduce::{
 use rcpso_paper::scenario::{Execution, Setup, run_scenario};
 use rcpso_paper::study::{STUDY_TOLERANCE, Study, StudyOptions};
 use rcpso_plan::{CorridorChoice, PlanSettings};
+use rcpso_reference::reconstructed::{
+    DIJKSTRA_LENGTH, EXACT_OPTIMUM, GLOBAL_OPTIMUM, GRID_OPTIMUM, GRID_P, NINE_LINKS, TOLERANCE,
+};
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
@@ -56,14 +59,15 @@ static DEFAULT: LazyLock<(Reproduction, Vec<OutputFile>)> = LazyLock::new(|| {
 fn the_papers_fixed_numbers() {
     let (r, _) = &*DEFAULT;
     let s = &r.setup;
-    assert!((s.dijkstra.length - 507.6919).abs() < 1e-4);
-    assert_eq!(s.dijkstra.corridor.dimension(), 9);
-    assert!((s.dijkstra_optimum.length - 439.0011).abs() < 1e-4);
-    assert!((s.global.length - 437.7698).abs() < 1e-4);
+    assert!((s.dijkstra.length - DIJKSTRA_LENGTH).abs() < TOLERANCE);
+    assert_eq!(s.dijkstra.corridor.dimension(), NINE_LINKS.len());
+    assert!((s.dijkstra_optimum.length - EXACT_OPTIMUM).abs() < TOLERANCE);
+    assert!((s.global.length - GLOBAL_OPTIMUM).abs() < TOLERANCE);
     let grid = r.grid_optimum.as_ref().unwrap();
-    assert!((grid.length - 440.2328).abs() < 1e-4);
-    assert_eq!(grid.p, [0.2, 0.1, 0.0, 0.0, 0.5, 0.5, 1.0, 1.0, 0.7]);
-    // The printed p vectors in our corridor (reference facts, 4 decimals).
+    assert!((grid.length - GRID_OPTIMUM).abs() < TOLERANCE);
+    assert_eq!(grid.p, GRID_P);
+    // The printed p vectors in our corridor (4 decimals; computed here, not in
+    // rcpso-reference: what the paper's printed p gives in the reconstructed corridor).
     let at = |p: &[f64]| r.length_at(p).unwrap();
     assert!((at(&TABLE_I[0].p) - 439.2458).abs() < 1e-4);
     assert!((at(&TABLE_I[1].p) - 439.4866).abs() < 1e-4);
@@ -96,7 +100,7 @@ fn records_and_statistics_are_consistent() {
     }
     let global = r.result(ids::RCPSO_GLOBAL).unwrap();
     assert_eq!(global.scenario.settings.corridor, CorridorChoice::Global);
-    assert!((global.record.optimum - 437.7698).abs() < 1e-4);
+    assert!((global.record.optimum - GLOBAL_OPTIMUM).abs() < TOLERANCE);
 }
 
 #[test]
@@ -124,11 +128,14 @@ fn report_shows_every_published_number() {
         .find(|f| f.path == "REPORT.md")
         .unwrap()
         .contents;
-    for n in [
-        "507.692", "439.249", "439.248", "439.486", "439.824", "460.180", "440.233", "439.0011",
-        "437.7698",
-    ] {
-        assert!(report.contains(n), "REPORT.md lacks {n}");
+    // The published lengths as the paper prints them (3 decimals), the optima to 4.
+    let published = TABLE_I
+        .iter()
+        .chain(&TABLE_II)
+        .map(|r| format!("{:.3}", r.length));
+    let optima = [EXACT_OPTIMUM, GLOBAL_OPTIMUM, GRID_OPTIMUM].map(|l| format!("{l:.4}"));
+    for n in published.chain(optima) {
+        assert!(report.contains(&n), "REPORT.md lacks {n}");
     }
     for heading in [
         "## Table I\n",
