@@ -30,10 +30,7 @@ pub(crate) const MAX_LINES: usize = 900;
 
 /// Source files over [`MAX_LINES`] today: to be split. The check fails when one of them is
 /// at or under the limit or gone, so the list only shrinks.
-const TOO_LONG: &[&str] = &[
-    "crates/geometry/tests/it/map.rs",
-    "crates/optimizer/src/pso.rs",
-];
+const TOO_LONG: &[&str] = &["crates/optimizer/src/pso.rs"];
 
 /// A broken rule: `path:line: rule: what`.
 #[derive(Debug, PartialEq, Eq)]

@@ -29,8 +29,8 @@
 //! # What the loader does, in order
 //! 1. Parse; refuse syntax errors and missing, ill-typed or unknown fields
 //!    ([`MapErrorKind::Syntax`], [`MapErrorKind::Schema`]).
-//! 2. Refuse NaN, infinite and huge (|x| > [`MAX_COORDINATE`]) numbers, empty or
-//!    inverted bounds and a negative radius.
+//! 2. Refuse NaN, infinite, huge (|x| > [`MAX_COORDINATE`]) and tiny (0 < |x| <
+//!    [`MIN_MAGNITUDE`]) numbers, empty or inverted bounds and a negative radius.
 //! 3. Per obstacle: drop repeated and collinear consecutive vertices (a [`Note`]);
 //!    refuse fewer than 3 distinct non-collinear vertices and a self-intersecting
 //!    boundary (an R-tree of edge boxes and exact predicates: near-linear time); refuse
@@ -77,6 +77,14 @@ use crate::{Bounds, Point, Polygon};
 /// refused, which keeps every computation well inside `f64` and the polygon boolean
 /// library's range.
 pub const MAX_COORDINATE: f64 = 1e12;
+
+/// The smallest magnitude of a number (coordinate or radius) a map may use other than 0:
+/// nonzero numbers below it are refused. Every difference of two such numbers is then
+/// 0 or at least about 10⁻¹¹⁶, so the products in the exact orientation test
+/// ([`crate::predicates::orient`], Shewchuk's `orient2d`) and their error terms stay
+/// clear of `f64`'s subnormal range, where they would round and the test would no longer
+/// be exact (a vertex 5e-324 from the wall `x = 0` made cells that overlap).
+pub const MIN_MAGNITUDE: f64 = 1e-100;
 
 /// A validated map, as the planner sees it.
 ///
@@ -227,7 +235,7 @@ impl Map {
     /// Messages name the map by the loader's `source`, without a line.
     ///
     /// # Errors
-    /// [`MapErrorKind::NotFinite`], [`MapErrorKind::TooLarge`],
+    /// [`MapErrorKind::NotFinite`], [`MapErrorKind::TooLarge`], [`MapErrorKind::TooSmall`],
     /// [`MapErrorKind::PointOutside`], [`MapErrorKind::PointInObstacle`] or
     /// [`MapErrorKind::PointInHole`], for the start first.
     pub fn with_endpoints(&self, start: Point, goal: Point) -> Result<Map, MapError> {

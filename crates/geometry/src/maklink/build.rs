@@ -1,7 +1,7 @@
 //! The greedy MAKLINK construction: pinned links first, then candidates shortest first.
 
 use std::cmp::{Ordering, Reverse};
-use std::collections::{BinaryHeap, HashMap};
+use std::collections::{BinaryHeap, HashMap, HashSet};
 
 use rstar::RTree;
 use rstar::primitives::GeomWithData;
@@ -334,20 +334,79 @@ impl<'a> FreeSpace<'a> {
     /// map's size, or arcs of a tiny robot radius), a second pass finishes with the exact
     /// tests alone, so the skipping never makes a map undecomposable.
     ///
-    /// Returns the vertices still needing a link if candidates run out (none on any map
-    /// we know of; the caller reports it).
+    /// If a vertex still needs a link after that, the candidates are widened (two more
+    /// passes, skipping slivers and then exact): a vertex may then also link to any
+    /// *wall point* of the subdivision, that is a corner of the bounds or the wall end
+    /// of an accepted link (a pinned link from a corner or from a wall at an angle, most
+    /// often). This is needed where a pinned link passes close by a vertex: everything
+    /// the vertex sees past the link's side is then within a sliver of directions, and
+    /// there may be no vertex or perpendicular foot among them. With every corner of
+    /// every face a candidate, the construction cannot get stuck: a free sector above
+    /// 180° at a vertex `v` of a face always holds the direction of a corner of that face
+    /// that `v` sees (rotate a ray inside the sector until it meets one; a single edge
+    /// cannot fill more than 180° of directions), so some candidate splits it, and each
+    /// split leaves smaller sectors. Maps that decompose in the first two passes (every
+    /// map we know of without wall-ended pinned links) never reach the wider ones, so
+    /// their links do not change.
+    ///
+    /// Returns the vertices still needing a link if candidates run out (none, by the
+    /// argument above; the caller reports it as a bug).
     pub(crate) fn complete(&mut self) -> Vec<usize> {
-        let unresolved = self.greedy(true);
-        if unresolved.is_empty() {
-            unresolved
-        } else {
-            self.greedy(false)
+        let passes = [
+            Pass {
+                skip_slivers: true,
+                wall_points: false,
+            },
+            Pass {
+                skip_slivers: false,
+                wall_points: false,
+            },
+            Pass {
+                skip_slivers: true,
+                wall_points: true,
+            },
+            Pass {
+                skip_slivers: false,
+                wall_points: true,
+            },
+        ];
+        let mut unresolved = Vec::new();
+        for pass in passes {
+            unresolved = self.greedy(pass);
+            if unresolved.is_empty() {
+                break;
+            }
         }
+        unresolved
+    }
+
+    /// The wall points of the subdivision so far: the corners of the bounds, then the
+    /// wall ends of the accepted links, each once, in that order.
+    fn wall_points(&self) -> Vec<(Wall, Point)> {
+        let mut seen = HashSet::new();
+        let corners = self.bounds.corners();
+        let link_ends = self
+            .links
+            .iter()
+            .flat_map(|l| [(l.ends[0], l.from), (l.ends[1], l.to)]);
+        corners
+            .iter()
+            .filter_map(|&c| match self.resolve(c) {
+                Some(End::Wall(w, p)) => Some((w, p)),
+                _ => None,
+            })
+            .chain(link_ends.filter_map(|(end, p)| match end {
+                LinkEnd::Wall(w) => Some((w, p)),
+                LinkEnd::Vertex { .. } => None,
+            }))
+            .filter(|&(_, p)| seen.insert(point_key(p)))
+            .collect()
     }
 
     /// One shortest-first pass over the candidates of the vertices that still need a
-    /// link; `skip_slivers` as in [`FreeSpace::complete`].
-    fn greedy(&mut self, skip_slivers: bool) -> Vec<usize> {
+    /// link; see [`FreeSpace::complete`].
+    fn greedy(&mut self, pass: Pass) -> Vec<usize> {
+        let skip_slivers = pass.skip_slivers;
         let n = self.vertex_count();
         let tree = RTree::bulk_load(
             self.positions
@@ -359,12 +418,27 @@ impl<'a> FreeSpace<'a> {
         let mut streams: Vec<_> = (0..n).map(|_| None).collect();
         let mut heap = BinaryHeap::new();
         let mut needy = 0usize;
+        let mut needy_ids = Vec::new();
+        let mut wall_points = if pass.wall_points {
+            self.wall_points()
+        } else {
+            Vec::new()
+        };
+        let mut wall_point_keys: HashSet<_> =
+            wall_points.iter().map(|&(_, p)| point_key(p)).collect();
         for (g, slot) in streams.iter_mut().enumerate() {
             if !self.needs_link(g) {
                 continue;
             }
             needy += 1;
+            needy_ids.push(g);
             let p = self.positions[g];
+            for (i, &(wall, q)) in wall_points.iter().enumerate() {
+                heap.push(Reverse(Candidate::new(
+                    nalgebra::distance(&p, &q),
+                    Kind::WallPoint(g, wall, q, i),
+                )));
+            }
             for (wall, foot) in self.wall_feet(p) {
                 heap.push(Reverse(Candidate::new(
                     nalgebra::distance(&p, &foot),
@@ -380,10 +454,30 @@ impl<'a> FreeSpace<'a> {
                 break;
             };
             let (a, b, source) = match cand.kind {
-                Kind::Wall(g, wall, foot) => (End::Vertex(g), End::Wall(wall, foot), None),
+                Kind::Wall(g, wall, foot) | Kind::WallPoint(g, wall, foot, _) => {
+                    (End::Vertex(g), End::Wall(wall, foot), None)
+                }
                 Kind::Pair(g, h) => (End::Vertex(g), End::Vertex(h), Some(g)),
             };
+            let accepted_before = self.links.len();
             needy -= self.try_accept(a, b, skip_slivers);
+            // A new wall point is a new candidate for every vertex still needing a link.
+            let accepted = self.links.len() > accepted_before;
+            if let End::Wall(wall, q) = b
+                && accepted
+                && pass.wall_points
+                && wall_point_keys.insert(point_key(q))
+            {
+                let i = wall_points.len();
+                wall_points.push((wall, q));
+                for &g in needy_ids.iter().filter(|&&g| self.needs_link(g)) {
+                    let p = self.positions[g];
+                    heap.push(Reverse(Candidate::new(
+                        nalgebra::distance(&p, &q),
+                        Kind::WallPoint(g, wall, q, i),
+                    )));
+                }
+            }
             if let Some(g) = source {
                 if !self.needs_link(g) {
                     streams[g] = None;
@@ -515,12 +609,25 @@ fn shares_end_only(a: Point, b: Point, c: Point, d: Point) -> bool {
     !(orient(shared, p, q) == Orientation::Collinear && (p - shared).dot(&(q - shared)) > 0.0)
 }
 
+/// Which candidates a pass of [`FreeSpace::greedy`] considers, and how it tests them.
+#[derive(Clone, Copy, Debug)]
+struct Pass {
+    /// Skip slivers ([`FreeSpace::is_sliver`] and the clearance test).
+    skip_slivers: bool,
+    /// Also link vertices to the wall points of the subdivision
+    /// ([`FreeSpace::wall_points`]).
+    wall_points: bool,
+}
+
 #[derive(Clone, Copy, Debug)]
 enum Kind {
     /// Vertex to vertex; the first is the one whose stream produced it.
     Pair(usize, usize),
     /// Vertex to the foot of its perpendicular on a wall.
     Wall(usize, Wall, Point),
+    /// Vertex to a wall point of the subdivision (the last field: its index in the
+    /// pass's list of them, for the order of ties).
+    WallPoint(usize, Wall, Point, usize),
 }
 
 /// A candidate link in the global queue, ordered by length, then by a deterministic key.
@@ -536,6 +643,7 @@ impl Candidate {
         let key = match kind {
             Kind::Pair(g, h) => (0, g.min(h), g.max(h)),
             Kind::Wall(g, wall, _) => (1, g, wall as usize),
+            Kind::WallPoint(g, _, _, i) => (2, g, i),
         };
         Candidate { length, key, kind }
     }

@@ -161,8 +161,19 @@ pub(crate) fn trace_cells(
                 }
             }
         }
-        let dir = b - a;
-        stops.sort_by(|p, q| (p - a).dot(&dir).total_cmp(&(q - a).dot(&dir)));
+        // Counter-clockwise along the wall, by the one coordinate that varies on it:
+        // exact, where a projection onto the wall's direction would round points a
+        // tiny distance apart (1e-15 from a corner on a wall of length 360) to the same
+        // key and could leave them out of order.
+        let along = |p: &Point| {
+            (match wall {
+                Wall::Bottom => p.x,
+                Wall::Right => p.y,
+                Wall::Top => -p.x,
+                Wall::Left => -p.y,
+            }) + 0.0
+        };
+        stops.sort_by(|p, q| along(p).total_cmp(&along(q)));
         stops.dedup();
         for w in stops.windows(2) {
             sub.edge(w[0], w[1], false, None);

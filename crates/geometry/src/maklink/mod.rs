@@ -9,9 +9,18 @@
 //! Then, shortest first, a candidate is accepted only if it crosses no accepted link and
 //! splits a free-space angle larger than 180° at one of its obstacle-vertex ends; the
 //! construction ends when no obstacle vertex has such an angle. Every free cell is then
-//! convex: its corners are obstacle vertices (free angles of at most 180°), wall feet
-//! (90°) and corners of the bounds (90°), and it has no hole, since a hole's boundary
-//! would have a corner of more than 180° as seen from the cell.
+//! convex: its corners are obstacle vertices (free angles of at most 180°), points on
+//! the walls (at most 180°) and corners of the bounds (90°), and it has no hole, since a
+//! hole's boundary would have a corner of more than 180° as seen from the cell.
+//!
+//! Where that leaves a vertex with such an angle (a pinned link from a corner or from a
+//! wall at an angle passing close by the vertex hides every vertex and perpendicular
+//! foot in the directions that would split it), the candidates widen: a vertex may also
+//! link to a *wall point*, a corner of the bounds or the wall end of an accepted link,
+//! again shortest first (a [`LinkKind::Wall`] link, not perpendicular). With every corner
+//! of every cell a candidate, some candidate always splits such an angle, so the
+//! construction always completes; maps that complete without wall points (every map
+//! without wall-ended pinned links that we know of) never use them.
 //!
 //! Ties in length are broken by vertex indices, so the result is deterministic.
 //!
@@ -43,7 +52,9 @@ use crate::{Bounds, Map, PinnedLink, Point, Polygon};
 pub enum LinkKind {
     /// Joins two obstacle vertices.
     Obstacle,
-    /// Joins an obstacle vertex to a wall, perpendicular to it.
+    /// Joins an obstacle vertex to a wall: perpendicular to it, or (only where no
+    /// other candidate splits the vertex's angle) to a corner of the bounds or the wall
+    /// end of another link.
     Wall,
     /// Given in the map file.
     Pinned,
@@ -180,7 +191,7 @@ pub enum MaklinkError {
     #[error(transparent)]
     Pinned(#[from] PinnedLinkError),
     /// Candidates ran out while an obstacle vertex still had a free angle above 180°
-    /// (a bug, or a map this rule cannot decompose).
+    /// (a bug: with wall points as candidates this cannot happen on valid input).
     #[error(
         "obstacle {obstacle}, vertex {vertex}: no free link can split its free angle above 180°"
     )]

@@ -4,7 +4,7 @@
 use std::fmt;
 
 use super::display::{Sources, Xy, place};
-use super::{MAX_COORDINATE, MergeError};
+use super::{MAX_COORDINATE, MIN_MAGNITUDE, MergeError};
 use crate::Point;
 use crate::maklink::PinnedLinkProblem;
 use crate::polygon::PolygonError;
@@ -103,6 +103,17 @@ pub enum MapErrorKind {
     /// A number's magnitude exceeds [`MAX_COORDINATE`].
     #[error("{place}: {value} is too large (magnitude above {MAX_COORDINATE:e})")]
     TooLarge {
+        /// Where it is.
+        place: Place,
+        /// The number.
+        value: f64,
+    },
+    /// A number is not zero but smaller in magnitude than [`MIN_MAGNITUDE`].
+    #[error(
+        "{place}: {value:e} is too small (not 0 but of magnitude below {MIN_MAGNITUDE:e}: \
+         products of such numbers underflow, and the exact predicates would no longer be exact)"
+    )]
+    TooSmall {
         /// Where it is.
         place: Place,
         /// The number.

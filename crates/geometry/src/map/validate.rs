@@ -4,8 +4,8 @@ use super::merge::{self, Piece};
 use super::parse::Lines;
 use super::ring::{clean_ring, find_self_intersection};
 use super::{
-    Endpoint, LoadedMap, MAX_COORDINATE, Map, MapError, MapErrorKind, MapOptions, MapSpec, Note,
-    NoteKind, Obstacle, Place,
+    Endpoint, LoadedMap, MAX_COORDINATE, MIN_MAGNITUDE, Map, MapError, MapErrorKind, MapOptions,
+    MapSpec, Note, NoteKind, Obstacle, Place,
 };
 use crate::grow::grow;
 use crate::maklink::{PinnedLinkProblem, validate_pinned_links};
@@ -38,6 +38,8 @@ impl Ctx<'_> {
             Err(self.err(line, MapErrorKind::NotFinite { place, value }))
         } else if value.abs() > MAX_COORDINATE {
             Err(self.err(line, MapErrorKind::TooLarge { place, value }))
+        } else if value != 0.0 && value.abs() < MIN_MAGNITUDE {
+            Err(self.err(line, MapErrorKind::TooSmall { place, value }))
         } else {
             Ok(())
         }

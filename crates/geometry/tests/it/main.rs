@@ -1,3 +1,7 @@
 //! Integration tests of rcpso-geometry (one test binary for the crate).
+mod degenerate;
+mod exact;
+mod invariants;
 mod maklink;
 mod map;
+mod pinned;

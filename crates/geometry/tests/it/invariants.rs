@@ -1,0 +1,230 @@
+//! The invariants of a decomposition, checked independently of the crate's own code:
+//! areas by the shoelace formula, convexity, segment contact and point location by the
+//! exact orientation of [`super::exact`].
+//!
+//! - every cell is convex (counter-clockwise, no right turn, winding once);
+//! - the cells tile the free space: their areas add up to the bounds' area minus the
+//!   obstacles' (within 1e-9 relative), and a point inside each cell lies in that cell
+//!   only and in no obstacle;
+//! - every link lies in free space (inside the bounds, meeting obstacle boundaries only
+//!   at its own vertex ends, leaving them on their free side) and meets no other link
+//!   but at a shared end;
+//! - every link lies on the boundary of exactly two cells.
+
+use rcpso_geometry::{Bounds, Decomposition, Point};
+
+use super::exact::{on_segment, orient, segments_meet};
+
+/// Twice the signed area (counter-clockwise positive), by the shoelace formula.
+fn shoelace2(ring: &[Point]) -> f64 {
+    let n = ring.len();
+    (0..n)
+        .map(|i| {
+            let (p, q) = (ring[i], ring[(i + 1) % n]);
+            p.x * q.y - q.x * p.y
+        })
+        .sum()
+}
+
+/// The area of a ring, either winding.
+pub fn area(ring: &[Point]) -> f64 {
+    shoelace2(ring).abs() / 2.0
+}
+
+/// Convex, counter-clockwise and winding once: no right turn anywhere, every fan
+/// triangle from the first vertex counter-clockwise or flat, and positive area.
+pub fn is_convex_ccw(ring: &[Point]) -> bool {
+    let n = ring.len();
+    n >= 3
+        && (0..n).all(|i| orient(ring[i], ring[(i + 1) % n], ring[(i + 2) % n]) >= 0)
+        && (1..n - 1).all(|i| orient(ring[0], ring[i], ring[i + 1]) >= 0)
+        && (1..n - 1).any(|i| orient(ring[0], ring[i], ring[i + 1]) > 0)
+}
+
+/// Whether `p` is strictly inside the convex counter-clockwise ring.
+fn strictly_in_convex(ring: &[Point], p: Point) -> bool {
+    let n = ring.len();
+    (0..n).all(|i| orient(ring[i], ring[(i + 1) % n], p) > 0)
+}
+
+/// Whether `p` is strictly inside the simple ring (either winding): crossing number,
+/// exact; `None` if `p` is on its boundary.
+fn inside(ring: &[Point], p: Point) -> Option<bool> {
+    let n = ring.len();
+    let mut crossings = 0;
+    for i in 0..n {
+        let (a, b) = (ring[i], ring[(i + 1) % n]);
+        if on_segment(p, a, b) {
+            return None;
+        }
+        if (a.y > p.y) != (b.y > p.y) {
+            // The edge crosses the horizontal line through p; count it if right of p.
+            let o = orient(a, b, p);
+            if (b.y > a.y && o > 0) || (b.y < a.y && o < 0) {
+                crossings += 1;
+            }
+        }
+    }
+    Some(crossings % 2 == 1)
+}
+
+fn boxes_meet(a: Point, b: Point, c: Point, d: Point) -> bool {
+    a.x.min(b.x) <= c.x.max(d.x)
+        && c.x.min(d.x) <= a.x.max(b.x)
+        && a.y.min(b.y) <= c.y.max(d.y)
+        && c.y.min(d.y) <= a.y.max(b.y)
+}
+
+/// Whether the direction `v -> q` leaves the vertex `v` (with ring neighbours `u` before
+/// and `w` after, the ring counter-clockwise) strictly on the outside of the polygon.
+fn leaves_outward(u: Point, v: Point, w: Point, q: Point) -> bool {
+    match orient(u, v, w) {
+        // Convex corner: the inside is the closed cone from v->w round to v->u.
+        1 => !(orient(v, w, q) >= 0 && orient(v, q, u) >= 0),
+        // Reflex corner: the outside is the open cone from v->u round to v->w.
+        -1 => orient(v, u, q) > 0 && orient(v, q, w) > 0,
+        _ => orient(v, w, q) < 0,
+    }
+}
+
+fn on_wall(b: &Bounds, p: Point) -> bool {
+    (p.x == b.min.x || p.x == b.max.x || p.y == b.min.y || p.y == b.max.y)
+        && p.x >= b.min.x
+        && p.x <= b.max.x
+        && p.y >= b.min.y
+        && p.y <= b.max.y
+}
+
+/// Checks every invariant; the first one broken, in words.
+pub fn check(d: &Decomposition) -> Result<(), String> {
+    let b = d.bounds;
+    let obstacles: Vec<Vec<Point>> = d
+        .obstacles
+        .iter()
+        .map(|o| {
+            let mut ring = o.vertices().to_vec();
+            if shoelace2(&ring) < 0.0 {
+                ring.reverse();
+            }
+            ring
+        })
+        .collect();
+    let cells: Vec<&[Point]> = d.cells.iter().map(|c| c.polygon.vertices()).collect();
+
+    // Cells convex.
+    for (i, cell) in cells.iter().enumerate() {
+        if !is_convex_ccw(cell) {
+            return Err(format!("cell {i} is not convex: {cell:?}"));
+        }
+    }
+    // Areas add up.
+    let total = area(&b.corners());
+    let obstacle_area: f64 = obstacles.iter().map(|o| area(o)).sum();
+    let cell_area: f64 = cells.iter().map(|c| area(c)).sum();
+    if (cell_area - (total - obstacle_area)).abs() > 1e-9 * total {
+        return Err(format!(
+            "cells' area {cell_area} != bounds {total} - obstacles {obstacle_area}"
+        ));
+    }
+    // A point inside each cell is in no other cell and in no obstacle.
+    for (i, cell) in cells.iter().enumerate() {
+        let n = cell.len() as f64;
+        let c = Point::new(
+            cell.iter().map(|p| p.x).sum::<f64>() / n,
+            cell.iter().map(|p| p.y).sum::<f64>() / n,
+        );
+        if !strictly_in_convex(cell, c) {
+            continue; // a sliver whose vertex average rounds onto its boundary
+        }
+        if let Some(j) = (0..cells.len()).find(|&j| j != i && strictly_in_convex(cells[j], c)) {
+            return Err(format!("cells {i} and {j} overlap at {c:?}"));
+        }
+        if let Some(o) = obstacles.iter().position(|o| inside(o, c) != Some(false)) {
+            return Err(format!("cell {i} overlaps obstacle {o} at {c:?}"));
+        }
+    }
+    // Links in free space.
+    for (i, l) in d.links.iter().enumerate() {
+        let (p, q) = (l.from, l.to);
+        if p == q {
+            return Err(format!("link {i} has zero length"));
+        }
+        for end in [p, q] {
+            if !(b.min.x..=b.max.x).contains(&end.x) || !(b.min.y..=b.max.y).contains(&end.y) {
+                return Err(format!("link {i} leaves the bounds at {end:?}"));
+            }
+        }
+        if on_wall(&b, p) && on_wall(&b, q) && (p.x == q.x || p.y == q.y) {
+            let along = [b.min.x, b.max.x].contains(&p.x) && p.x == q.x
+                || [b.min.y, b.max.y].contains(&p.y) && p.y == q.y;
+            if along {
+                return Err(format!("link {i} runs along a wall"));
+            }
+        }
+        for (o, ring) in obstacles.iter().enumerate() {
+            let n = ring.len();
+            for k in 0..n {
+                let (u, v, w) = (ring[(k + n - 1) % n], ring[k], ring[(k + 1) % n]);
+                // Leaving a vertex end outwards.
+                for (end, other) in [(p, q), (q, p)] {
+                    if end == v && !leaves_outward(u, v, w, other) {
+                        return Err(format!("link {i} enters obstacle {o} at vertex {k}"));
+                    }
+                }
+                // Meeting an edge only at its own end.
+                if !boxes_meet(p, q, v, w) || !segments_meet(p, q, v, w) {
+                    continue;
+                }
+                let shared = [v, w].iter().any(|&x| x == p || x == q);
+                let touches_elsewhere = [v, w]
+                    .iter()
+                    .any(|&x| x != p && x != q && on_segment(x, p, q))
+                    || [p, q]
+                        .iter()
+                        .any(|&x| x != v && x != w && on_segment(x, v, w));
+                let crosses =
+                    orient(p, q, v) * orient(p, q, w) < 0 && orient(v, w, p) * orient(v, w, q) < 0;
+                if !shared || touches_elsewhere || crosses {
+                    return Err(format!("link {i} meets obstacle {o}'s edge {k}"));
+                }
+            }
+        }
+    }
+    // Links meet only at shared ends.
+    for i in 0..d.links.len() {
+        for j in i + 1..d.links.len() {
+            let (a, c) = (&d.links[i], &d.links[j]);
+            let (p, q, r, s) = (a.from, a.to, c.from, c.to);
+            if !boxes_meet(p, q, r, s) || !segments_meet(p, q, r, s) {
+                continue;
+            }
+            let shared = [r, s].iter().filter(|&&x| x == p || x == q).count();
+            let elsewhere = [r, s]
+                .iter()
+                .any(|&x| x != p && x != q && on_segment(x, p, q))
+                || [p, q]
+                    .iter()
+                    .any(|&x| x != r && x != s && on_segment(x, r, s));
+            if shared != 1 || elsewhere {
+                return Err(format!("links {i} and {j} cross or overlap"));
+            }
+        }
+    }
+    // Each link bounds two cells.
+    for (i, l) in d.links.iter().enumerate() {
+        let count = cells
+            .iter()
+            .filter(|cell| {
+                let n = cell.len();
+                (0..n).any(|k| {
+                    let (a, c) = (cell[k], cell[(k + 1) % n]);
+                    on_segment(l.from, a, c) && on_segment(l.to, a, c)
+                })
+            })
+            .count();
+        if count != 2 {
+            return Err(format!("link {i} bounds {count} cells, not 2"));
+        }
+    }
+    Ok(())
+}
