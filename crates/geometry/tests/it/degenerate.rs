@@ -4,8 +4,7 @@
 //! ([`super::invariants`]).
 
 use proptest::prelude::*;
-use rcpso_geometry::maklink::maklink;
-use rcpso_geometry::{Bounds, Map, MapOptions, MapSpec, PinnedLink, Point};
+use rcpso_geometry::{Bounds, MapSpec, PinnedLink, Point};
 
 use super::exact::orient;
 use super::invariants;
@@ -15,31 +14,9 @@ const VERTEX_1E15_FROM_WALL: &str = include_str!("data/vertex-1e-15-from-wall-fa
 /// Absolute and relative offsets that have broken something at some point.
 const OFFSETS: [f64; 7] = [0.0, 5e-324, 1e-300, 1e-200, 1e-15, 1e-12, 1e-9];
 
-fn load(spec: &MapSpec) -> Option<Map> {
-    Map::from_spec(spec, "degenerate", &MapOptions::default())
-        .ok()
-        .map(|l| l.map)
-}
-
-/// If the loader accepts the spec: decomposes it and checks the invariants, and that
-/// the start and the goal lie in a cell. Whether it was accepted.
+/// Whether the loader accepts the spec, if what it accepts is sound.
 fn accepted_and_sound(spec: &MapSpec) -> Result<bool, String> {
-    let Some(map) = load(spec) else {
-        return Ok(false);
-    };
-    let d = maklink(&map).map_err(|e| format!("accepted, then maklink: {e}"))?;
-    invariants::check(&d)?;
-    for p in [map.start(), map.goal()] {
-        let in_a_cell = d.cells.iter().any(|c| {
-            let ring = c.polygon.vertices();
-            let n = ring.len();
-            (0..n).all(|i| orient(ring[i], ring[(i + 1) % n], p) >= 0)
-        });
-        if !in_a_cell {
-            return Err(format!("{p:?} is in no cell"));
-        }
-    }
-    Ok(true)
+    invariants::accepted_and_sound(spec).map(|found| found.is_some())
 }
 
 fn spec(bounds: Bounds, obstacles: Vec<Vec<Point>>, pinned: Vec<PinnedLink>) -> MapSpec {
@@ -57,15 +34,7 @@ fn spec(bounds: Bounds, obstacles: Vec<Vec<Point>>, pinned: Vec<PinnedLink>) -> 
 
 #[test]
 fn a_vertex_1e_15_right_of_a_wall_keeps_cells_tiling_the_free_space() {
-    let map = Map::from_toml_str(
-        VERTEX_1E15_FROM_WALL,
-        "vertex-1e-15.toml",
-        &MapOptions::default(),
-    )
-    .unwrap()
-    .map;
-    let d = maklink(&map).unwrap();
-    invariants::check(&d).unwrap();
+    let (map, d) = invariants::sound_file(VERTEX_1E15_FROM_WALL, "vertex-1e-15.toml");
     // The start is 50 units from the only obstacle: in a cell, not on one's edge.
     let start = map.start();
     let holding = d

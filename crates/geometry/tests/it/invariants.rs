@@ -11,7 +11,8 @@
 //!   but at a shared end;
 //! - every link lies on the boundary of exactly two cells.
 
-use rcpso_geometry::{Bounds, Decomposition, Point};
+use rcpso_geometry::maklink::maklink;
+use rcpso_geometry::{Bounds, Decomposition, Map, MapOptions, MapSpec, Point};
 
 use super::exact::{on_segment, orient, segments_meet};
 
@@ -85,6 +86,23 @@ fn leaves_outward(u: Point, v: Point, w: Point, q: Point) -> bool {
         -1 => orient(v, u, q) > 0 && orient(v, q, w) > 0,
         _ => orient(v, w, q) < 0,
     }
+}
+
+/// Whether the segments `pq` and `rs` are disjoint or meet only at one end that both
+/// have (no crossing, no overlap, no end touching the other's interior).
+fn meet_at_most_at_one_shared_end(p: Point, q: Point, r: Point, s: Point) -> bool {
+    if !boxes_meet(p, q, r, s) || !segments_meet(p, q, r, s) {
+        return true;
+    }
+    let shared = [r, s].iter().filter(|&&x| x == p || x == q).count();
+    let elsewhere = [r, s]
+        .iter()
+        .any(|&x| x != p && x != q && on_segment(x, p, q))
+        || [p, q]
+            .iter()
+            .any(|&x| x != r && x != s && on_segment(x, r, s));
+    // Sharing one end and touching nowhere else, they cannot cross.
+    shared == 1 && !elsewhere
 }
 
 fn on_wall(b: &Bounds, p: Point) -> bool {
@@ -172,19 +190,7 @@ pub fn check(d: &Decomposition) -> Result<(), String> {
                     }
                 }
                 // Meeting an edge only at its own end.
-                if !boxes_meet(p, q, v, w) || !segments_meet(p, q, v, w) {
-                    continue;
-                }
-                let shared = [v, w].iter().any(|&x| x == p || x == q);
-                let touches_elsewhere = [v, w]
-                    .iter()
-                    .any(|&x| x != p && x != q && on_segment(x, p, q))
-                    || [p, q]
-                        .iter()
-                        .any(|&x| x != v && x != w && on_segment(x, v, w));
-                let crosses =
-                    orient(p, q, v) * orient(p, q, w) < 0 && orient(v, w, p) * orient(v, w, q) < 0;
-                if !shared || touches_elsewhere || crosses {
+                if !meet_at_most_at_one_shared_end(p, q, v, w) {
                     return Err(format!("link {i} meets obstacle {o}'s edge {k}"));
                 }
             }
@@ -194,18 +200,7 @@ pub fn check(d: &Decomposition) -> Result<(), String> {
     for i in 0..d.links.len() {
         for j in i + 1..d.links.len() {
             let (a, c) = (&d.links[i], &d.links[j]);
-            let (p, q, r, s) = (a.from, a.to, c.from, c.to);
-            if !boxes_meet(p, q, r, s) || !segments_meet(p, q, r, s) {
-                continue;
-            }
-            let shared = [r, s].iter().filter(|&&x| x == p || x == q).count();
-            let elsewhere = [r, s]
-                .iter()
-                .any(|&x| x != p && x != q && on_segment(x, p, q))
-                || [p, q]
-                    .iter()
-                    .any(|&x| x != r && x != s && on_segment(x, r, s));
-            if shared != 1 || elsewhere {
+            if !meet_at_most_at_one_shared_end(a.from, a.to, c.from, c.to) {
                 return Err(format!("links {i} and {j} cross or overlap"));
             }
         }
@@ -227,4 +222,35 @@ pub fn check(d: &Decomposition) -> Result<(), String> {
         }
     }
     Ok(())
+}
+
+/// Loads the spec; if the loader accepts it, decomposes it, checks the invariants and
+/// that the start and the goal lie in a cell. `Ok(None)` if refused.
+pub fn accepted_and_sound(spec: &MapSpec) -> Result<Option<(Map, Decomposition)>, String> {
+    let Ok(loaded) = Map::from_spec(spec, "generated", &MapOptions::default()) else {
+        return Ok(None);
+    };
+    let d = maklink(&loaded.map).map_err(|e| format!("accepted, then maklink: {e}"))?;
+    check(&d)?;
+    for p in [loaded.map.start(), loaded.map.goal()] {
+        let in_a_cell = d.cells.iter().any(|c| {
+            let ring = c.polygon.vertices();
+            let n = ring.len();
+            (0..n).all(|i| orient(ring[i], ring[(i + 1) % n], p) >= 0)
+        });
+        if !in_a_cell {
+            return Err(format!("{p:?} is in no cell"));
+        }
+    }
+    Ok(Some((loaded.map, d)))
+}
+
+/// A map file that must load and decompose soundly ([`accepted_and_sound`]).
+pub fn sound_file(text: &str, name: &str) -> (Map, Decomposition) {
+    let spec = MapSpec::from_toml_str(text, name).unwrap();
+    match accepted_and_sound(&spec) {
+        Ok(Some(found)) => found,
+        Ok(None) => panic!("{name}: refused"),
+        Err(e) => panic!("{name}: {e}"),
+    }
 }

@@ -3,8 +3,7 @@
 
 use proptest::prelude::*;
 use rcpso_geometry::generate::{GenerateOptions, generate};
-use rcpso_geometry::maklink::maklink;
-use rcpso_geometry::{LinkEnd, LinkKind, Map, MapOptions, MapSpec, PinnedLink, Point};
+use rcpso_geometry::{LinkEnd, LinkKind, MapSpec, PinnedLink, Point};
 
 use super::invariants;
 
@@ -66,28 +65,14 @@ fn with_wall_links(obstacles: usize, seed: u64, links: &[(WallStart, usize)]) ->
     spec
 }
 
-/// Loads the spec; if the loader accepts it, decomposes it and checks the invariants.
-/// Whether it was accepted.
+/// Whether the loader accepts the spec, if what it accepts is sound.
 fn accepted_and_sound(spec: &MapSpec) -> Result<bool, String> {
-    let Ok(loaded) = Map::from_spec(spec, "random", &MapOptions::default()) else {
-        return Ok(false);
-    };
-    let d = maklink(&loaded.map).map_err(|e| format!("accepted, then maklink: {e}"))?;
-    invariants::check(&d)?;
-    Ok(true)
+    invariants::accepted_and_sound(spec).map(|found| found.is_some())
 }
 
 #[test]
 fn a_pinned_link_from_a_corner_passing_close_by_a_vertex_decomposes() {
-    let map = Map::from_toml_str(
-        PINNED_CORNER_EXIT1,
-        "pinned-corner-exit1.toml",
-        &MapOptions::default(),
-    )
-    .unwrap()
-    .map;
-    let d = maklink(&map).unwrap();
-    invariants::check(&d).unwrap();
+    let (_, d) = invariants::sound_file(PINNED_CORNER_EXIT1, "pinned-corner-exit1.toml");
     // Vertex 0 (21.1, 213.78) lies 0.08 beside the pinned link from the corner (0, 0):
     // what it sees past the link is the corner itself, and a link to it splits the
     // vertex's angle.
