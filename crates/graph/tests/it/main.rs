@@ -2,5 +2,6 @@
 
 mod common;
 mod paper;
+mod peer;
 mod random;
 mod star;
