@@ -110,6 +110,7 @@ impl ReproduceConfig {
             pso: self.rcpso,
             acs: self.acs,
             with_global: false,
+            max_work: rcpso_plan::DEFAULT_MAX_WORK,
         };
         let rcpso = |inertia: Inertia| PlanSettings {
             pso: PsoConfig {

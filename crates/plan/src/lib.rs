@@ -5,7 +5,8 @@
 //!   → an optimizer → a [`PlanRecord`] (serde: the `rcpso plan --json` document);
 //!   [`optimize`] runs an optimizer on a corridor alone;
 //! - [`PlanSettings`]: the corridor ([`CorridorChoice`]), the optimizer ([`Algorithm`]),
-//!   the seed and every optimizer setting; [`Default`] is the paper's;
+//!   the seed, every optimizer setting and the work budget; [`Default`] is the paper's;
+//! - [`budget`]: the work a run would do, and its refusal over the budget;
 //! - [`CorridorProblem`]: a corridor as an optimizer problem, the one place where
 //!   `rcpso-graph` and `rcpso-optimizer` meet;
 //! - [`MapFigure`]: a map with its links and paths as SVG text (the paper's Figs. 1, 2, 4).
@@ -62,6 +63,7 @@
     warn(clippy::unwrap_used, clippy::expect_used, clippy::panic)
 )]
 
+pub mod budget;
 pub mod error;
 pub mod figure;
 pub mod problem;
@@ -73,6 +75,7 @@ pub use rcpso_geometry as geometry;
 pub use rcpso_graph as graph;
 pub use rcpso_optimizer as optimizer;
 
+pub use budget::DEFAULT_MAX_WORK;
 pub use error::PlanningError;
 pub use figure::{MapFigure, Stroke};
 pub use problem::CorridorProblem;

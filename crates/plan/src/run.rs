@@ -9,6 +9,7 @@ use rcpso_graph::{
 };
 use rcpso_optimizer::{Trace, acs, pso};
 
+use crate::budget;
 use crate::error::PlanningError;
 use crate::problem::CorridorProblem;
 use crate::record::{
@@ -22,7 +23,9 @@ use crate::settings::{Algorithm, CorridorChoice, PlanSettings};
 ///
 /// # Errors
 /// [`PlanningError::Plan`] when there is no collision-free path (or start or goal is
-/// not free); [`PlanningError::Optimizer`] for invalid optimizer settings.
+/// not free); [`PlanningError::Optimizer`] for invalid optimizer settings;
+/// [`PlanningError::OverBudget`] when the optimizer would do more work than
+/// [`PlanSettings::max_work`] (before it starts).
 pub fn plan(
     map: &Map,
     decomposition: &Decomposition,
@@ -72,8 +75,10 @@ pub fn plan(
 /// straight segment, with no evaluations and empty curves.
 ///
 /// # Errors
-/// [`PlanningError::Optimizer`] for invalid settings; [`PlanningError::Corridor`]
-/// for a corridor the exact solver cannot take.
+/// [`PlanningError::Optimizer`] for invalid settings; [`PlanningError::OverBudget`]
+/// when the run would do more work than [`PlanSettings::max_work`] (checked after the
+/// settings, before anything runs); [`PlanningError::Corridor`] for a corridor the
+/// exact solver cannot take.
 pub fn optimize(
     corridor: &Corridor,
     settings: &PlanSettings,
@@ -85,6 +90,7 @@ pub fn optimize(
         Algorithm::Rcpso | Algorithm::Pso => settings.swarm().validate()?,
         Algorithm::Acs => settings.acs.validate()?,
     }
+    budget::check(settings, corridor.dimension())?;
     let problem = CorridorProblem::new(corridor);
     let started = Instant::now();
     let (p, evaluations, trace) = match settings.algorithm {

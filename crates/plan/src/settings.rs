@@ -3,6 +3,8 @@
 use rcpso_optimizer::{AcsConfig, PsoConfig};
 use serde::{Deserialize, Serialize};
 
+use crate::budget::DEFAULT_MAX_WORK;
+
 /// Which corridor the optimizer works in.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -69,10 +71,27 @@ pub struct PlanSettings {
     pub acs: AcsConfig,
     /// Whether to compute the global optimum even when the corridor is Dijkstra's.
     pub with_global: bool,
+    /// The most work units the optimizer may do ([`crate::budget`]); a run over it is
+    /// refused before it starts. Default [`DEFAULT_MAX_WORK`]. Left out of the
+    /// serialized settings when it is the default (and read as the default when absent).
+    #[serde(
+        default = "default_max_work",
+        skip_serializing_if = "is_default_max_work"
+    )]
+    pub max_work: u64,
+}
+
+fn default_max_work() -> u64 {
+    DEFAULT_MAX_WORK
+}
+
+fn is_default_max_work(budget: &u64) -> bool {
+    *budget == DEFAULT_MAX_WORK
 }
 
 impl Default for PlanSettings {
-    /// The paper's settings: RCPSO in the Dijkstra corridor, seed 0.
+    /// The paper's settings: RCPSO in the Dijkstra corridor, seed 0; the default work
+    /// budget.
     fn default() -> Self {
         PlanSettings {
             corridor: CorridorChoice::Dijkstra,
@@ -81,6 +100,7 @@ impl Default for PlanSettings {
             pso: PsoConfig::rcpso(),
             acs: AcsConfig::default(),
             with_global: false,
+            max_work: DEFAULT_MAX_WORK,
         }
     }
 }
