@@ -1,7 +1,10 @@
 //! `rcpso`: path planning among polygonal obstacles from the command line.
 //!
-//! Exit status: 0 when all went well, 2 for bad input (a map file that cannot be read or is
-//! invalid, bad arguments, no collision-free path), 1 for an internal error.
+//! Exit status: 0 when all went well (a closed stdout pipe included), 2 for bad input (a
+//! map file that cannot be read or is invalid, bad arguments, no collision-free path, a
+//! run over the work budget `--max-work`), 3 when the output cannot be written (stdout or
+//! the `--svg` file: a full disk, a missing directory, no permission), 1 for an internal
+//! error.
 #![allow(clippy::print_stdout, clippy::print_stderr)]
 
 mod cmd;
@@ -59,6 +62,8 @@ enum Command {
 pub(crate) enum Failure {
     /// The input is at fault (exit 2).
     BadInput(anyhow::Error),
+    /// The output (stdout or a file) cannot be written (exit 3).
+    Output(anyhow::Error),
     /// We are (exit 1).
     Internal(anyhow::Error),
 }
@@ -69,12 +74,15 @@ impl<E: Into<anyhow::Error>> From<E> for Failure {
     }
 }
 
-/// Writes `text` to stdout. A closed pipe (`rcpso maklink ... | head`) is not an error.
+/// Writes `text` to stdout. A closed pipe (`rcpso maklink ... | head`) is not an error;
+/// any other write error is an output failure (exit 3).
 pub(crate) fn emit(text: &str) -> Result<(), Failure> {
     use std::io::Write as _;
     let mut out = std::io::stdout().lock();
     match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
-        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(e.into()),
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Failure::Output(
+            anyhow::Error::new(e).context("cannot write to stdout"),
+        )),
         _ => Ok(()),
     }
 }
@@ -105,6 +113,10 @@ fn main() -> ExitCode {
         Ok(Err(Failure::BadInput(e))) => {
             eprintln!("rcpso: error: {e:#}");
             ExitCode::from(2)
+        }
+        Ok(Err(Failure::Output(e))) => {
+            eprintln!("rcpso: error: {e:#}");
+            ExitCode::from(3)
         }
         Ok(Err(Failure::Internal(e))) => {
             eprintln!("rcpso: internal error: {e:#}");

@@ -65,11 +65,12 @@ pub(crate) fn refuse_overwriting_inputs(output: &Path, inputs: &[&Path]) -> Resu
     }
 }
 
-/// Writes `text` to `path`, and says on stderr what was written (`what`).
+/// Writes `text` to `path`, and says on stderr what was written (`what`). A file that
+/// cannot be written is an output failure (exit 3).
 pub(crate) fn write_file(path: &Path, text: &str, what: &str) -> Result<(), Failure> {
     std::fs::write(path, text)
         .with_context(|| format!("cannot write {}", path.display()))
-        .map_err(bad_input)?;
+        .map_err(Failure::Output)?;
     eprintln!("rcpso: wrote {} ({what})", path.display());
     Ok(())
 }

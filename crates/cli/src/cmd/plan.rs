@@ -10,7 +10,7 @@ use rcpso_plan::PlanningError;
 use rcpso_plan::geometry::{Decomposition, Map};
 use rcpso_plan::optimizer::inertia::{DEFAULT_W_MAX, DEFAULT_W_MIN, PAPER_W};
 use rcpso_plan::optimizer::{Inertia, RandomFactors};
-use rcpso_plan::{Algorithm, CorridorChoice, PlanRecord, PlanSettings, plan};
+use rcpso_plan::{Algorithm, CorridorChoice, DEFAULT_MAX_WORK, PlanRecord, PlanSettings, plan};
 
 use crate::output::Decimals;
 use crate::{Failure, bad_input, emit};
@@ -94,6 +94,11 @@ pub(crate) struct Args {
     /// ω_max of the linear and exponential schedules (our assumption; the paper gives none).
     #[arg(long, default_value_t = DEFAULT_W_MAX)]
     w_max: f64,
+    /// The most work units the optimizer may do (RCPSO, PSO: particles × iterations ×
+    /// links; ACS: links × 11 × (ants × iterations + 11) + ants × iterations × links²);
+    /// a run over it is refused before it starts (exit 2).
+    #[arg(long, value_name = "N", default_value_t = DEFAULT_MAX_WORK)]
+    max_work: u64,
     /// Also compute the global shortest path (always done with --corridor global).
     #[arg(long)]
     global: bool,
@@ -121,6 +126,7 @@ impl Args {
             },
             seed: self.seed,
             with_global: self.global,
+            max_work: self.max_work,
             ..PlanSettings::default()
         };
         s.pso.iterations = self.iterations;
@@ -233,6 +239,9 @@ pub(crate) fn run(args: Args, given: &ArgMatches) -> Result<(), Failure> {
         PlanningError::Plan(_) | PlanningError::Optimizer(_) | PlanningError::Map(_) => {
             bad_input(e)
         }
+        PlanningError::OverBudget { work, .. } => bad_input(anyhow::anyhow!(
+            "{e}; to run it anyway, raise the budget with --max-work {work}"
+        )),
         _ => Failure::Internal(e.into()),
     })?;
     if let Some(svg) = &args.svg {
