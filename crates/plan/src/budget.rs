@@ -14,9 +14,10 @@
 //!   passes an ant needs grow with the links, we count one per link);
 //! - the exact optimum: links (the funnel is linear).
 //!
-//! On the 2-core development machine (release build) a unit costs 2–8 ns: the
-//! 2,500-link corridor of a 5,000-vertex circle takes 0.22 s with RCPSO (3·10⁷ units)
-//! and about 30 s with ACS (1.3·10¹⁰ units, refused by default).
+//! On the 2-core development machine (release build) a unit costs 2–6 ns of CPU time
+//! (RCPSO 6, basic PSO 2, ACS 1.7): on the 2,500-link corridor round a 5,000-vertex
+//! circle, RCPSO with the paper's settings (3·10⁷ units) takes 0.2 s, and ACS (1.3·10¹⁰
+//! units, refused by default) about 30 s.
 //!
 //! ```
 //! use rcpso_plan::{Algorithm, PlanSettings, budget};
@@ -35,9 +36,9 @@
 use crate::error::PlanningError;
 use crate::settings::{Algorithm, PlanSettings};
 
-/// The default of [`PlanSettings::max_work`]: 10⁹ units, a few seconds (2–8 s in a
-/// release build on the 2-core development machine). The paper's runs need at most
-/// 3.7·10⁵ (ACS on the nine-link corridor), RCPSO on a 100-link corridor 1.2·10⁶.
+/// The default of [`PlanSettings::max_work`]: 10⁹ units, at most about 6 s of CPU time
+/// in a release build on the 2-core development machine. The paper's runs need at most
+/// 3.6·10⁵ (ACS on the nine-link corridor), RCPSO on a 100-link corridor 1.2·10⁶.
 pub const DEFAULT_MAX_WORK: u64 = 1_000_000_000;
 
 /// How [`work`] counts for `algorithm`, in words (for messages).
