@@ -404,46 +404,45 @@ pub fn parse_mesh(text: &str) -> Result<NavMesh, MeshError> {
 /// Checks that every edge's neighbour lists the edge back.
 fn check_adjacency(mesh: &NavMesh, lines: &[usize]) -> Result<(), MeshError> {
     let mut edges: HashMap<(usize, usize), (usize, Neighbour)> = HashMap::new();
-    for (p, polygon) in mesh.polygons.iter().enumerate() {
-        let n = polygon.vertices.len();
-        for i in 0..n {
-            let edge = (polygon.vertices[i], polygon.vertices[(i + 1) % n]);
-            if edges.insert(edge, (p, polygon.neighbours[i])).is_some() {
-                return Err(adjacency(
-                    p,
-                    lines[p],
-                    edge,
-                    "another polygon has the same edge in the same direction (they overlap)".into(),
-                ));
-            }
+    for (p, edge, neighbour) in directed_edges(mesh) {
+        if edges.insert(edge, (p, neighbour)).is_some() {
+            return Err(adjacency(
+                p,
+                lines[p],
+                edge,
+                "another polygon has the same edge in the same direction (they overlap)".into(),
+            ));
         }
     }
-    for (p, polygon) in mesh.polygons.iter().enumerate() {
-        let n = polygon.vertices.len();
-        for i in 0..n {
-            let edge = (polygon.vertices[i], polygon.vertices[(i + 1) % n]);
-            let Some(q) = polygon.neighbours[i].polygon() else {
-                continue;
-            };
-            let back = edges.get(&(edge.1, edge.0));
-            let problem = match back {
-                _ if q == p => "the polygon is its own neighbour".to_string(),
-                None => format!(
-                    "polygon {q} is said to be across, but it has no edge {} → {}",
-                    edge.1, edge.0
-                ),
-                Some(&(other, _)) if other != q => {
-                    format!("polygon {q} is said to be across, but polygon {other} is")
-                }
-                Some(&(_, nb)) if nb.polygon() != Some(p) => {
-                    format!("polygon {q} is across, but lists {nb:?} there instead of polygon {p}")
-                }
-                Some(_) => continue,
-            };
-            return Err(adjacency(p, lines[p], edge, problem));
-        }
+    for (p, edge, neighbour) in directed_edges(mesh) {
+        let Some(q) = neighbour.polygon() else {
+            continue;
+        };
+        let problem = match edges.get(&(edge.1, edge.0)) {
+            _ if q == p => "the polygon is its own neighbour".to_string(),
+            None => format!(
+                "polygon {q} is said to be across, but it has no edge {} → {}",
+                edge.1, edge.0
+            ),
+            Some(&(other, _)) if other != q => {
+                format!("polygon {q} is said to be across, but polygon {other} is")
+            }
+            Some(&(_, nb)) if nb.polygon() != Some(p) => {
+                format!("polygon {q} is across, but lists {nb:?} there instead of polygon {p}")
+            }
+            Some(_) => continue,
+        };
+        return Err(adjacency(p, lines[p], edge, problem));
     }
     Ok(())
+}
+
+/// Every polygon's edges: (polygon, (from, to), what lies across).
+fn directed_edges(mesh: &NavMesh) -> impl Iterator<Item = (usize, (usize, usize), Neighbour)> + '_ {
+    mesh.polygons.iter().enumerate().flat_map(|(p, polygon)| {
+        let v = &polygon.vertices;
+        (0..v.len()).map(move |i| (p, (v[i], v[(i + 1) % v.len()]), polygon.neighbours[i]))
+    })
 }
 
 fn adjacency(
