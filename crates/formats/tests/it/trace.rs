@@ -45,29 +45,3 @@ proptest! {
         }
     }
 }
-
-/// Traces a 1024 × 1024 random grid once and reports the time (run by hand:
-/// `cargo test --release -p rcpso-formats --test it -- --ignored --nocapture`).
-#[test]
-#[ignore = "a timing, run by hand in release"]
-fn trace_1024_timing() {
-    let mut state = 0x2545_f491_4f6c_dd1du64;
-    let cells = (0..1024 * 1024)
-        .map(|_| {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state % 100 < 35
-        })
-        .collect();
-    let grid = Grid::new(1024, 1024, cells).unwrap();
-    let t = std::time::Instant::now();
-    let regions = grid.trace().unwrap();
-    let elapsed = t.elapsed();
-    let area: f64 = regions.iter().map(|r| r.area()).sum();
-    assert_eq!(area, grid.blocked_count() as f64);
-    eprintln!(
-        "1024 × 1024 at 35 % blocked: {} regions in {elapsed:?}",
-        regions.len()
-    );
-}
