@@ -1,6 +1,10 @@
 //! rcpso-plan through its public API alone, on the paper's map (the crate's one
 //! integration-test binary).
 
+mod invariants;
+mod pipeline;
+
+use invariants::enters;
 use rcpso_plan::geometry::map::MapOptions;
 use rcpso_plan::geometry::{Map, Point, maklink};
 use rcpso_plan::record::merge_tolerance;
@@ -84,53 +88,6 @@ fn the_record_survives_a_json_round_trip() {
     assert_eq!(back, acs);
 }
 
-/// Whether segment `a`–`b` passes through the interior of the polygon `ring` (touching
-/// its boundary is allowed): cut the segment where it meets the ring's edges and look at
-/// the middle of each piece.
-fn enters(a: Point, b: Point, ring: &[Point]) -> bool {
-    let cross = |u: Point, v: Point, w: Point| (v - u).perp(&(w - u));
-    let mut cuts = vec![0.0, 1.0];
-    for (k, &c) in ring.iter().enumerate() {
-        let d = ring[(k + 1) % ring.len()];
-        let denominator = (b - a).perp(&(d - c));
-        if denominator != 0.0 {
-            let t = (c - a).perp(&(d - c)) / denominator;
-            let s = (c - a).perp(&(b - a)) / denominator;
-            if (0.0..=1.0).contains(&t) && (-1e-12..=1.0 + 1e-12).contains(&s) {
-                cuts.push(t);
-            }
-        } else if cross(a, b, c).abs() <= 1e-9 * (b - a).norm() {
-            // Collinear: the edge's ends cut the segment.
-            for e in [c, d] {
-                let t = (e - a).dot(&(b - a)) / (b - a).norm_squared();
-                if (0.0..=1.0).contains(&t) {
-                    cuts.push(t);
-                }
-            }
-        }
-    }
-    cuts.sort_by(f64::total_cmp);
-    cuts.windows(2).any(|w| {
-        let m = a + (b - a) * ((w[0] + w[1]) / 2.0);
-        strictly_inside(m, ring)
-    })
-}
-
-/// Inside the ring (even-odd) and more than 1e-7 from its boundary.
-fn strictly_inside(p: Point, ring: &[Point]) -> bool {
-    let mut inside = false;
-    let mut nearest = f64::INFINITY;
-    for (k, &c) in ring.iter().enumerate() {
-        let d = ring[(k + 1) % ring.len()];
-        if (c.y > p.y) != (d.y > p.y) && p.x < c.x + (p.y - c.y) * (d.x - c.x) / (d.y - c.y) {
-            inside = !inside;
-        }
-        let t = ((p - c).dot(&(d - c)) / (d - c).norm_squared()).clamp(0.0, 1.0);
-        nearest = nearest.min((p - (c + (d - c) * t)).norm());
-    }
-    inside && nearest > 1e-7
-}
-
 #[test]
 fn the_segment_test_sees_a_path_through_an_obstacle() {
     let square = [
@@ -139,24 +96,42 @@ fn the_segment_test_sees_a_path_through_an_obstacle() {
         Point::new(2.0, 2.0),
         Point::new(0.0, 2.0),
     ];
-    assert!(enters(Point::new(-1.0, 1.0), Point::new(3.0, 1.0), &square));
+    assert!(enters(
+        Point::new(-1.0, 1.0),
+        Point::new(3.0, 1.0),
+        &square,
+        1e-7
+    ));
     assert!(enters(
         Point::new(-1.0, -1.0),
         Point::new(3.0, 3.0),
-        &square
+        &square,
+        1e-7
     ));
-    assert!(enters(Point::new(1.0, 1.0), Point::new(1.0, 1.5), &square));
+    assert!(enters(
+        Point::new(1.0, 1.0),
+        Point::new(1.0, 1.5),
+        &square,
+        1e-7
+    ));
     assert!(!enters(
         Point::new(-1.0, 0.0),
         Point::new(3.0, 0.0),
-        &square
+        &square,
+        1e-7
     ));
     assert!(!enters(
         Point::new(-1.0, -1.0),
         Point::new(0.0, 0.0),
-        &square
+        &square,
+        1e-7
     ));
-    assert!(!enters(Point::new(2.0, 0.0), Point::new(4.0, 2.0), &square));
+    assert!(!enters(
+        Point::new(2.0, 0.0),
+        Point::new(4.0, 2.0),
+        &square,
+        1e-7
+    ));
 }
 
 #[test]
@@ -194,7 +169,7 @@ fn every_path_stays_in_free_space() {
                 for w in points.windows(2) {
                     for (i, o) in map.obstacles().iter().enumerate() {
                         assert!(
-                            !enters(w[0], w[1], o.polygon.vertices()),
+                            !enters(w[0], w[1], o.polygon.vertices(), 1e-7),
                             "{what}: {} -> {} enters obstacle {i}",
                             w[0],
                             w[1]
