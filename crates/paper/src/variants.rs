@@ -75,19 +75,20 @@ pub fn variants(
         return Err(ExperimentError::NoSeeds);
     }
     let problem = CorridorProblem::new(corridor);
-    let swarm = |config: &PsoConfig, cells: Vec<String>| -> Result<VariantRow, ExperimentError> {
-        let bests = (0..seeds)
+    // The best length of every seed, in parallel (collected in seed order).
+    let bests = |run: &(dyn Fn(u64) -> Result<f64, ExperimentError> + Sync)| {
+        (0..seeds)
             .into_par_iter()
-            .map(|seed| Ok(pso(&problem, config, seed, &mut ())?.best_cost))
-            .collect::<Result<Vec<f64>, ExperimentError>>()?;
-        row(cells, bests, exact)
+            .map(run)
+            .collect::<Result<Vec<f64>, ExperimentError>>()
+    };
+    let swarm = |config: &PsoConfig, cells: Vec<String>| -> Result<VariantRow, ExperimentError> {
+        let b = bests(&|seed| Ok(pso(&problem, config, seed, &mut ())?.best_cost))?;
+        row(cells, b, exact)
     };
     let colony = |config: &AcsConfig, cells: Vec<String>| -> Result<VariantRow, ExperimentError> {
-        let bests = (0..seeds)
-            .into_par_iter()
-            .map(|seed| Ok(acs(&problem, config, seed, &mut ())?.best_cost))
-            .collect::<Result<Vec<f64>, ExperimentError>>()?;
-        row(cells, bests, grid)
+        let b = bests(&|seed| Ok(acs(&problem, config, seed, &mut ())?.best_cost))?;
+        row(cells, b, grid)
     };
     let exact_name = format!("exact optimum {exact:.4}");
 
