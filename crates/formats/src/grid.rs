@@ -134,6 +134,11 @@ impl Grid {
         &self,
         corner: impl Fn(usize, usize) -> Point,
     ) -> Result<Vec<Region>, GridError> {
+        // Without a blocked cell there is nothing to trace, and the lattice of a grid
+        // with no rows can still be (width + 1) points per row: never allocate it.
+        if !self.blocked.contains(&true) {
+            return Ok(Vec::new());
+        }
         let rings = Tracer::new(self).rings();
         let components = self.components();
         let count = components.1;
@@ -473,5 +478,13 @@ mod tests {
     fn empty_grids_trace_to_nothing() {
         assert!(Grid::new(0, 0, vec![]).unwrap().trace().unwrap().is_empty());
         assert!(grid(&["..."]).trace().unwrap().is_empty());
+    }
+
+    /// Guards the fuzzer's out-of-memory find: a PBM header of 4004000000 × 0 pixels
+    /// made the tracer allocate a 4 GB lattice for a grid without cells.
+    #[test]
+    fn zero_height_grid_allocates_no_lattice() {
+        let g = Grid::new(4_004_000_000, 0, vec![]).unwrap();
+        assert!(g.trace().unwrap().is_empty());
     }
 }

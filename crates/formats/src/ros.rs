@@ -133,6 +133,16 @@ pub enum RosMapError {
         /// The decoder's error.
         source: image::ImageError,
     },
+    /// The image has no pixels (a width or a height of zero).
+    #[error("image {path:?}: no pixels ({width} x {height})")]
+    Empty {
+        /// The image path the YAML names.
+        path: String,
+        /// Its width in pixels.
+        width: u32,
+        /// Its height in pixels.
+        height: u32,
+    },
     /// The traced polygons are invalid in metres (coordinates collapse).
     #[error("image {path:?}: {source}")]
     Trace {
@@ -240,6 +250,13 @@ pub fn parse_ros_map(yaml: &str, image_bytes: &[u8]) -> Result<RosMap, RosMapErr
     limits.max_alloc = Some(MAX_IMAGE_BYTES);
     reader.limits(limits);
     let decoded = reader.decode().map_err(image_error)?;
+    if decoded.width() == 0 || decoded.height() == 0 {
+        return Err(RosMapError::Empty {
+            path: yaml.image.clone(),
+            width: decoded.width(),
+            height: decoded.height(),
+        });
+    }
     let rgba = decoded.to_rgba8();
     let (w, h) = (rgba.width() as usize, rgba.height() as usize);
     let mut blocked = vec![true; w * h];
@@ -344,5 +361,13 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.starts_with("image \"tiny.pgm\""), "{e}");
+    }
+
+    /// Guards the fuzzer's out-of-memory find (`P14004000000 0`: a PBM of 4004000000 × 0
+    /// pixels): refused as empty, without allocating for its width.
+    #[test]
+    fn image_without_rows_is_refused() {
+        let e = parse_ros_map(YAML, b"P14004000000 0").unwrap_err().to_string();
+        assert!(e.contains("no pixels (4004000000 x 0)"), "{e}");
     }
 }
