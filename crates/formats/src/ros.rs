@@ -367,7 +367,9 @@ mod tests {
     /// pixels): refused as empty, without allocating for its width.
     #[test]
     fn image_without_rows_is_refused() {
-        let e = parse_ros_map(YAML, b"P14004000000 0").unwrap_err().to_string();
+        let e = parse_ros_map(YAML, b"P14004000000 0")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("no pixels (4004000000 x 0)"), "{e}");
     }
 }

@@ -16,6 +16,7 @@
     warn(clippy::unwrap_used, clippy::expect_used, clippy::panic)
 )]
 
+pub mod decomposition;
 pub mod generate;
 pub mod grow;
 pub mod maklink;
@@ -23,7 +24,7 @@ pub mod map;
 pub mod polygon;
 pub mod predicates;
 
-pub use maklink::{Cell, Decomposition, Link, LinkEnd, LinkKind, Wall};
+pub use decomposition::{Cell, CellsError, Decomposition, Link, LinkEnd, LinkKind, Wall};
 pub use map::{
     LoadedMap, Map, MapError, MapErrorKind, MapOptions, MapSpec, MergeError, Note, NoteKind,
     Obstacle, PinnedLink,

@@ -22,11 +22,12 @@ pub(crate) struct Mesh<'a> {
     pub dec: &'a Decomposition,
     /// Per cell, per polygon edge `v_j -> v_{j+1}`: the link and cell across, if a link.
     pub across: Vec<Vec<Option<Across>>>,
-    /// Per cell, per polygon vertex: its flat obstacle-vertex id, if an obstacle vertex.
+    /// Per cell, per polygon vertex: its flat ring-vertex id, if a vertex of a ring.
     pub vertex_id: Vec<Vec<Option<usize>>>,
-    /// Per flat obstacle-vertex id: the cells having it as a polygon vertex.
+    /// Per flat ring-vertex id: the cells having it as a polygon vertex.
     pub vertex_cells: Vec<Vec<usize>>,
-    /// Per flat obstacle-vertex id: `(obstacle, vertex index)`.
+    /// Per flat ring-vertex id: `(ring, vertex index)`, where rings are the obstacles
+    /// followed by the boundary rings (ring `obstacles.len() + r` is `boundary[r]`).
     pub vertices: Vec<(usize, usize)>,
 }
 
@@ -55,7 +56,7 @@ impl<'a> Mesh<'a> {
         }
         let mut vertices = Vec::new();
         let mut ids: HashMap<(u64, u64), usize> = HashMap::new();
-        for (o, poly) in dec.obstacles.iter().enumerate() {
+        for (o, poly) in dec.obstacles.iter().chain(&dec.boundary).enumerate() {
             for (i, &v) in poly.vertices().iter().enumerate() {
                 ids.entry(point_key(v)).or_insert(vertices.len());
                 vertices.push((o, i));
@@ -105,18 +106,40 @@ impl<'a> Mesh<'a> {
         })
     }
 
-    /// The position of flat obstacle vertex `id`.
-    pub fn vertex(&self, id: usize) -> Point {
+    /// The ring (obstacle or boundary ring) of flat vertex `id`, and whether it is a
+    /// boundary ring (free inside).
+    fn ring(&self, id: usize) -> (&[Point], usize, bool) {
         let (o, i) = self.vertices[id];
-        self.dec.obstacles[o].vertices()[i]
+        let holes = self.dec.obstacles.len();
+        if o < holes {
+            (self.dec.obstacles[o].vertices(), i, false)
+        } else {
+            (self.dec.boundary[o - holes].vertices(), i, true)
+        }
     }
 
-    /// The previous and next vertex of flat obstacle vertex `id` on its obstacle.
+    /// The position of flat ring vertex `id`.
+    pub fn vertex(&self, id: usize) -> Point {
+        let (vs, i, _) = self.ring(id);
+        vs[i]
+    }
+
+    /// The neighbours of flat ring vertex `id` on its ring, ordered so that free space
+    /// lies on the right of `previous -> vertex -> next`: the obstacle's previous and
+    /// next vertex, a boundary ring's next and previous one.
     pub fn neighbours(&self, id: usize) -> (Point, Point) {
-        let (o, i) = self.vertices[id];
-        let vs = self.dec.obstacles[o].vertices();
+        let (vs, i, outer) = self.ring(id);
         let n = vs.len();
-        (vs[(i + n - 1) % n], vs[(i + 1) % n])
+        let (prev, next) = (vs[(i + n - 1) % n], vs[(i + 1) % n]);
+        if outer { (next, prev) } else { (prev, next) }
+    }
+
+    /// Whether flat ring vertex `id` is a reflex vertex of the free space (a convex
+    /// corner of an obstacle, a reflex corner of a boundary ring): only those can be
+    /// bends of a shortest path.
+    pub fn is_bend(&self, id: usize) -> bool {
+        let (a, b) = self.neighbours(id);
+        orient(a, self.vertex(id), b) == Orientation::Left
     }
 
     /// The links out of obstacle vertex `id` between cells `from` and `to`, going round
@@ -230,6 +253,7 @@ pub(crate) mod tests {
                 max: pt(2.0, 1.0),
             },
             obstacles: Vec::new(),
+            boundary: Vec::new(),
             links,
             cells: vec![
                 Cell {

@@ -82,5 +82,6 @@ fn kind_name(kind: LinkKind) -> &'static str {
         LinkKind::Obstacle => "obstacle",
         LinkKind::Wall => "wall",
         LinkKind::Pinned => "pinned",
+        LinkKind::Shared => "shared",
     }
 }

@@ -397,7 +397,8 @@ impl<'a> FreeSpace<'a> {
             })
             .chain(link_ends.filter_map(|(end, p)| match end {
                 LinkEnd::Wall(w) => Some((w, p)),
-                LinkEnd::Vertex { .. } => None,
+                // MAKLINK's links end at obstacle vertices and walls only.
+                LinkEnd::Vertex { .. } | LinkEnd::Boundary { .. } | LinkEnd::Inner => None,
             }))
             .filter(|&(_, p)| seen.insert(point_key(p)))
             .collect()

@@ -1,5 +1,6 @@
 //! Integration tests of rcpso-graph (one test binary for the crate).
 
+mod cells;
 mod common;
 mod paper;
 mod peer;

@@ -1,0 +1,71 @@
+//! Decompositions made from cells ([`Decomposition::from_cells`]): the free space's
+//! outer boundary is a ring of its own, whose reflex corners are bends of shortest
+//! paths.
+
+use rcpso_geometry::{Decomposition, Polygon};
+use rcpso_graph::{dijkstra_path, exact_corridor, global_shortest_path};
+
+use crate::common::{paper, pt, random};
+
+fn square(x: f64, y: f64) -> Polygon {
+    Polygon::new(vec![
+        pt(x, y),
+        pt(x + 1.0, y),
+        pt(x + 1.0, y + 1.0),
+        pt(x, y + 1.0),
+    ])
+    .unwrap()
+}
+
+/// An L-shaped room, [0, 2] × [0, 1] ∪ [0, 1] × [0, 2], as three unit squares: the
+/// shortest path round the inner corner (1, 1) bends there, computed by hand.
+#[test]
+fn l_room_bends_at_the_reflex_corner_of_the_boundary() {
+    let dec = Decomposition::from_cells(vec![square(0.0, 0.0), square(1.0, 0.0), square(0.0, 1.0)])
+        .unwrap();
+    assert_eq!(dec.boundary.len(), 1);
+    assert!(dec.obstacles.is_empty());
+    let (s, g) = (pt(1.8, 0.2), pt(0.5, 1.9));
+    let want = nalgebra::distance(&s, &pt(1.0, 1.0)) + nalgebra::distance(&pt(1.0, 1.0), &g);
+    let global = global_shortest_path(&dec, s, g).unwrap();
+    assert!(
+        (global.length - want).abs() < 1e-12,
+        "{} vs {want}",
+        global.length
+    );
+    assert_eq!(global.points, vec![s, pt(1.0, 1.0), g]);
+    let exact = exact_corridor(&global.corridor).unwrap();
+    assert!((exact.length - want).abs() < 1e-12);
+    let dijkstra = dijkstra_path(&dec, s, g).unwrap();
+    assert_eq!(dijkstra.links.len(), 2);
+    // In sight of each other: straight.
+    let straight = global_shortest_path(&dec, pt(0.2, 0.2), pt(1.9, 0.8)).unwrap();
+    assert_eq!(straight.points.len(), 2);
+}
+
+/// MAKLINK's cells, handed to [`Decomposition::from_cells`], give the same shortest
+/// paths: the walls become one boundary ring (whose corners are never bends), the
+/// obstacles its holes.
+#[test]
+fn maklink_cells_rebuilt_from_cells_give_the_same_global_lengths() {
+    let mut cases = vec![paper()];
+    for seed in 0..12 {
+        cases.push(random(6 + seed as usize * 3, seed, 0.4));
+    }
+    for (map, dec) in cases {
+        let cells = dec.cells.iter().map(|c| c.polygon.clone()).collect();
+        let rebuilt = Decomposition::from_cells(cells).unwrap();
+        assert_eq!(rebuilt.boundary.len(), 1);
+        assert_eq!(rebuilt.obstacles.len(), dec.obstacles.len());
+        assert_eq!(rebuilt.links.len(), dec.links.len());
+        let a = global_shortest_path(&dec, map.start(), map.goal()).unwrap();
+        let b = global_shortest_path(&rebuilt, map.start(), map.goal()).unwrap();
+        assert!(
+            (a.length - b.length).abs() <= 1e-12 * a.length,
+            "{:?}: {} vs {}",
+            map.name(),
+            a.length,
+            b.length
+        );
+    }
+}
