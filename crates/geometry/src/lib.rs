@@ -27,7 +27,7 @@ pub mod predicates;
 pub use decomposition::{Cell, CellsError, Decomposition, Link, LinkEnd, LinkKind, Wall};
 pub use map::{
     LoadedMap, Map, MapError, MapErrorKind, MapOptions, MapSpec, MergeError, Note, NoteKind,
-    Obstacle, PinnedLink,
+    Obstacle, PinnedLink, RingMap,
 };
 pub use polygon::{Bounds, Polygon, PolygonError};
 

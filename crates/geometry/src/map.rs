@@ -100,6 +100,10 @@ pub struct Map {
     bounds: Bounds,
     robot_radius: f64,
     obstacles: Vec<Obstacle>,
+    /// Outer rings of the free space, free inside (maps from [`Map::from_rings`]);
+    /// empty when the walls of `bounds` are the outer boundary.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    boundary: Vec<Polygon>,
     pinned_links: Vec<PinnedLink>,
     /// What messages name the map by (the loader's `source`).
     #[serde(skip)]
@@ -120,6 +124,7 @@ impl PartialEq for Map {
             && self.bounds == other.bounds
             && self.robot_radius == other.robot_radius
             && self.obstacles == other.obstacles
+            && self.boundary == other.boundary
             && self.pinned_links == other.pinned_links
     }
 }
@@ -184,6 +189,26 @@ impl MapSpec {
     }
 }
 
+/// A map given by the rings of its free space (see [`Map::from_rings`]): what a traced
+/// occupancy grid, a navigation mesh or a polygon boolean gives.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RingMap {
+    /// The map's name.
+    pub name: Option<String>,
+    /// Where the robot starts.
+    pub start: Point,
+    /// Where the robot must go.
+    pub goal: Point,
+    /// The robot radius the rings already allow for (for records; nothing is grown).
+    pub robot_radius: f64,
+    /// The outer rings of the free space's components (free inside).
+    pub boundary: Vec<Polygon>,
+    /// The holes (free outside), counter-clockwise like obstacles.
+    pub holes: Vec<Polygon>,
+    /// The obstacles as the source gives them, before any growing (what a figure draws).
+    pub given: Vec<Polygon>,
+}
+
 /// Options of the map loader.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct MapOptions {
@@ -228,6 +253,64 @@ impl Map {
         options: &MapOptions,
     ) -> Result<LoadedMap, MapError> {
         validate::validate(spec, &parse::Lines::default(), source, options)
+    }
+
+    /// A map whose free space is given by its rings: outer rings (free inside) and holes
+    /// (free outside), which may touch at points but not cross; a component may lie in
+    /// another's hole. A point is free when it is strictly inside an odd number of
+    /// rings and on none. The holes become the map's obstacles (each its own source);
+    /// the bounds are the outer rings' bounding box. Such a map has no pinned links,
+    /// and MAKLINK ([`crate::maklink::maklink`]) refuses it: decompose it from cells
+    /// ([`crate::Decomposition::from_cells`]).
+    ///
+    /// # Errors
+    /// [`MapErrorKind::NoFreeSpace`] without an outer ring; for start or goal, the
+    /// number checks of the loader and [`MapErrorKind::PointNotFree`].
+    ///
+    /// # Complexity
+    /// O(v) for v ring vertices.
+    pub fn from_rings(rings: RingMap, source: &str) -> Result<Map, MapError> {
+        let bounds = overlay::rings_bounds(rings.boundary.iter().map(Polygon::vertices))
+            .ok_or_else(|| MapError {
+                file: source.to_string(),
+                line: None,
+                kind: MapErrorKind::NoFreeSpace,
+            })?;
+        let map = Map {
+            name: rings.name,
+            start: rings.start,
+            goal: rings.goal,
+            bounds,
+            robot_radius: rings.robot_radius,
+            obstacles: rings
+                .holes
+                .into_iter()
+                .enumerate()
+                .map(|(i, polygon)| Obstacle {
+                    polygon,
+                    sources: vec![i],
+                })
+                .collect(),
+            boundary: rings.boundary,
+            pinned_links: Vec::new(),
+            source: source.to_string(),
+            holes: Vec::new(),
+            given: rings.given,
+        };
+        validate::check_endpoints(&map, map.start, map.goal)?;
+        Ok(map)
+    }
+
+    /// The outer rings of the free space (free inside) of a map from
+    /// [`Map::from_rings`]; empty when the walls of [`Map::bounds`] bound it.
+    pub fn boundary(&self) -> &[Polygon] {
+        &self.boundary
+    }
+
+    /// Whether the map is MAKLINK's kind: rectangular bounds with obstacles clear of
+    /// the walls (not from [`Map::from_rings`]).
+    pub fn is_rectangular(&self) -> bool {
+        self.boundary.is_empty()
     }
 
     /// The same map with another start and goal, checked as the loader checks them

@@ -86,6 +86,12 @@ pub struct PinnedLinkError {
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 #[non_exhaustive]
 pub enum MaklinkError {
+    /// The map's free space is bounded by rings of its own ([`Map::from_rings`]),
+    /// not by the walls of rectangular bounds: MAKLINK here needs the latter.
+    #[error(
+        "MAKLINK needs rectangular bounds with obstacles clear of the walls; this map's free space has a boundary of its own: decompose it from cells (a triangulation)"
+    )]
+    NotRectangular,
     /// A pinned link is invalid.
     #[error(transparent)]
     Pinned(#[from] PinnedLinkError),
@@ -129,12 +135,16 @@ pub fn validate_pinned_links(
 ///
 /// # Errors
 /// [`MaklinkError::Pinned`] if a pinned link is invalid (a [`Map`] from the map loader
-/// has had its pinned links checked already).
+/// has had its pinned links checked already); [`MaklinkError::NotRectangular`] for a
+/// map from [`Map::from_rings`].
 ///
 /// # Complexity
 /// About O(n log n) for n obstacle vertices on maps where each vertex finds a valid
 /// link among its nearest neighbours; O(n²) segment tests in the worst case.
 pub fn maklink(map: &Map) -> Result<Decomposition, MaklinkError> {
+    if !map.is_rectangular() {
+        return Err(MaklinkError::NotRectangular);
+    }
     let obstacles: Vec<Polygon> = map.obstacles().iter().map(|o| o.polygon.clone()).collect();
     decompose(&map.bounds(), &obstacles, map.pinned_links())
 }

@@ -226,6 +226,18 @@ pub enum MapErrorKind {
         /// Where it is.
         at: Point,
     },
+    /// Start or goal is not strictly inside the free space of a map given by its rings
+    /// ([`crate::Map::from_rings`]): outside every outer ring, on a ring, or in a hole.
+    #[error("{point} {} is not in the free space (outside it, on its boundary, or in an obstacle)", xy(.at))]
+    PointNotFree {
+        /// Which one.
+        point: Endpoint,
+        /// Where it is.
+        at: Point,
+    },
+    /// A map given by its rings has no outer ring.
+    #[error("the free space is empty (no outer ring)")]
+    NoFreeSpace,
     /// Start or goal is inside or on an obstacle (as grown and merged). When it is so
     /// only once the obstacle is grown, the message says by how much it misses the
     /// obstacle as given.

@@ -331,6 +331,7 @@ pub(crate) fn validate(
         robot_radius: r,
         obstacles,
         pinned_links: spec.pinned_links.clone(),
+        boundary: Vec::new(),
         source: source.to_string(),
         holes,
         given: polygons,
@@ -389,6 +390,13 @@ fn endpoint(
     at: Point,
     line: Option<usize>,
 ) -> Result<(), MapError> {
+    if !map.boundary.is_empty() {
+        return if free_in_rings(map, at) {
+            Ok(())
+        } else {
+            Err(cx.err(line, MapErrorKind::PointNotFree { point: which, at }))
+        };
+    }
     if !map.bounds.contains(at) {
         return Err(cx.err(line, MapErrorKind::PointOutside { point: which, at }));
     }
@@ -444,4 +452,25 @@ fn endpoint(
         }
     }
     Ok(())
+}
+
+/// Whether `at` is strictly inside an odd number of the map's rings (outer rings and
+/// obstacles) and on none.
+fn free_in_rings(map: &Map, at: Point) -> bool {
+    let mut inside = 0usize;
+    for ring in map
+        .boundary
+        .iter()
+        .chain(map.obstacles.iter().map(|o| &o.polygon))
+    {
+        if !ring.bounds().contains(at) {
+            continue;
+        }
+        match ring.locate(at) {
+            Location::Inside => inside += 1,
+            Location::Boundary => return false,
+            Location::Outside => {}
+        }
+    }
+    inside % 2 == 1
 }

@@ -83,6 +83,7 @@ fn frame(head: &str) -> String {
 
 mod refusals;
 mod repairs;
+mod rings;
 
 // ---------------------------------------------------------------------------------
 // Accepted input.
