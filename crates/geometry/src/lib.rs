@@ -9,6 +9,10 @@
 //! 3. [`maklink`]: the free space is cut into convex cells by MAKLINK free links;
 //!    the result is a [`Decomposition`].
 //!
+//! For general maps (any simple boundary, obstacles touching or crossing it and each
+//! other), [`space`] computes the free space as components with holes ([`FreeSpace`])
+//! and [`cdt`] cuts it into conforming convex cells ([`convex_cells`]).
+//!
 //! The crate does no file I/O and prints nothing: callers hand it text and get
 //! values or typed errors back.
 #![cfg_attr(
@@ -16,19 +20,23 @@
     warn(clippy::unwrap_used, clippy::expect_used, clippy::panic)
 )]
 
+pub mod cdt;
 pub mod generate;
 pub mod grow;
 pub mod maklink;
 pub mod map;
 pub mod polygon;
 pub mod predicates;
+pub mod space;
 
+pub use cdt::{CdtError, convex_cells};
 pub use maklink::{Cell, Decomposition, Link, LinkEnd, LinkKind, Wall};
 pub use map::{
     LoadedMap, Map, MapError, MapErrorKind, MapOptions, MapSpec, MergeError, Note, NoteKind,
     Obstacle, PinnedLink,
 };
 pub use polygon::{Bounds, Polygon, PolygonError};
+pub use space::{Component, FreeSpace, FreeSpaceError, RingId};
 
 /// A point in the plane, in map units (the paper's metres).
 pub type Point = nalgebra::Point2<f64>;

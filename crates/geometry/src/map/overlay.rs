@@ -94,6 +94,79 @@ pub(crate) fn shapes(rings: &[Vec<Point>], region: &Bounds) -> Result<Vec<Shape>
         .collect())
 }
 
+/// A region containing `b` whose grid maps back to `f64` exactly: its centre
+/// (the library's offset) is a multiple of its grid step, so a grid point
+/// `offset + k · step` is a representable `f64` (for `|k| < 2⁵³`) and the library's
+/// exact integer topology (collinear points, shared vertices) carries over to the
+/// floats unchanged. Input coordinates that are multiples of the step come back
+/// bit-identical. `None` when the coordinates are out of the library's range.
+pub(crate) fn exact_region(b: &Bounds) -> Option<Bounds> {
+    let (w, h) = b.size();
+    let pad = 1e-9 * w.max(h) + f64::MIN_POSITIVE;
+    let mut step = adapter_for(b).ok()?.inv_scale();
+    for _ in 0..8 {
+        // Bounds on multiples of twice the step: their midpoint, the library's offset,
+        // is a multiple of the step and computed exactly.
+        let q = 2.0 * step;
+        let region = Bounds {
+            min: Point::new(
+                ((b.min.x - pad) / q).floor() * q - q,
+                ((b.min.y - pad) / q).floor() * q - q,
+            ),
+            max: Point::new(
+                ((b.max.x + pad) / q).ceil() * q + q,
+                ((b.max.y + pad) / q).ceil() * q + q,
+            ),
+        };
+        let adapter = adapter_for(&region).ok()?;
+        let (s, o) = (adapter.inv_scale(), adapter.offset());
+        let multiple = |x: f64| (x / s).round() * s == x;
+        if s <= step && multiple(o[0]) && multiple(o[1]) {
+            return Some(region);
+        }
+        step = s.max(2.0 * step);
+    }
+    None
+}
+
+/// `subject − clip` (each side non-zero filled, so a clockwise contour cancels a
+/// counter-clockwise one), on the grid the library chooses for `region` (which must
+/// contain both; [`exact_region`] makes one whose grid maps back exactly). OGC-valid
+/// output: shapes of an outer contour (counter-clockwise) and holes (clockwise),
+/// rings of one shape touching at most at points.
+pub(crate) fn difference(
+    subject: &[Vec<Point>],
+    clip: &[Vec<Point>],
+    region: &Bounds,
+) -> Result<Vec<Shape>, OutOfRange> {
+    let adapter = adapter_for(region)?;
+    let capacity = subject.iter().chain(clip).map(Vec::len).sum();
+    let options = i_overlay::float::overlay::OverlayOptions::<f64, i32>::ogc();
+    let mut overlay = FloatOverlay::<[f64; 2], i32>::new_custom(
+        adapter,
+        options,
+        i_overlay::core::solver::Solver::default(),
+        capacity,
+    );
+    for (rings, kind) in [(subject, ShapeType::Subject), (clip, ShapeType::Clip)] {
+        for ring in rings {
+            let contour: Vec<[f64; 2]> = ring.iter().map(|p| [p.x, p.y]).collect();
+            overlay = overlay.unsafe_add_contour(&contour, kind);
+        }
+    }
+    let shapes = overlay.overlay(OverlayRule::Difference, FillRule::NonZero);
+    Ok(shapes
+        .into_iter()
+        .map(|shape| {
+            shape
+                .into_iter()
+                .map(|c| c.into_iter().map(|[x, y]| Point::new(x, y)).collect())
+                .collect::<Vec<Vec<Point>>>()
+        })
+        .filter(|s: &Shape| !s.is_empty())
+        .collect())
+}
+
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
