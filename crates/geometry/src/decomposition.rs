@@ -188,7 +188,33 @@ pub enum CellsError {
     },
 }
 
+/// Why [`Decomposition::triangulate`] failed (a bug for a valid [`crate::FreeSpace`]).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum TriangulationError {
+    /// The triangulation refused the rings.
+    #[error(transparent)]
+    Cdt(#[from] crate::CdtError),
+    /// Its cells did not make a decomposition.
+    #[error(transparent)]
+    Cells(#[from] CellsError),
+}
+
 impl Decomposition {
+    /// The decomposition of `space` into the convex cells of its constrained Delaunay
+    /// triangulation, merged ([`crate::convex_cells`]), as [`Decomposition::from_cells`]
+    /// builds it.
+    ///
+    /// # Errors
+    /// A [`TriangulationError`] (not for a valid free space).
+    ///
+    /// # Complexity
+    /// That of [`crate::convex_cells`] and [`Decomposition::from_cells`]: about
+    /// O(n log n) for n ring vertices.
+    pub fn triangulate(space: &crate::FreeSpace) -> Result<Decomposition, TriangulationError> {
+        Ok(Decomposition::from_cells(crate::convex_cells(space)?)?)
+    }
+
     /// The decomposition whose cells are `cells`: convex polygons that tile a free space
     /// and meet along whole edges (a triangulation's merged triangles, a navigation
     /// mesh's faces).

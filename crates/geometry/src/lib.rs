@@ -31,10 +31,12 @@ pub mod predicates;
 pub mod space;
 
 pub use cdt::{CdtError, convex_cells};
-pub use decomposition::{Cell, CellsError, Decomposition, Link, LinkEnd, LinkKind, Wall};
+pub use decomposition::{
+    Cell, CellsError, Decomposition, Link, LinkEnd, LinkKind, TriangulationError, Wall,
+};
 pub use map::{
     LoadedMap, Map, MapError, MapErrorKind, MapOptions, MapSpec, MergeError, Note, NoteKind,
-    Obstacle, PinnedLink, RingMap,
+    Obstacle, PinnedLink, RingMap, SpaceMap,
 };
 pub use polygon::{Bounds, Polygon, PolygonError};
 pub use space::{Component, FreeSpace, FreeSpaceError, RingId};

@@ -71,7 +71,8 @@ pub use self::merge::MergeError;
 pub use self::note::{Note, NoteKind};
 pub use self::union::UnionError;
 use crate::grow::GrowOptions;
-use crate::{Bounds, Point, Polygon};
+use crate::space::Component;
+use crate::{Bounds, FreeSpace, Point, Polygon};
 
 /// The largest coordinate magnitude (and radius) a map may use: larger numbers are
 /// refused, which keeps every computation well inside `f64` and the polygon boolean
@@ -105,6 +106,10 @@ pub struct Map {
     #[serde(skip_serializing_if = "Vec::is_empty")]
     boundary: Vec<Polygon>,
     pinned_links: Vec<PinnedLink>,
+    /// The free space with its components, where it was computed or given as such
+    /// ([`Map::from_space`]).
+    #[serde(skip)]
+    space: Option<FreeSpace>,
     /// What messages name the map by (the loader's `source`).
     #[serde(skip)]
     source: String,
@@ -209,6 +214,23 @@ pub struct RingMap {
     pub given: Vec<Polygon>,
 }
 
+/// A map given by its free space (see [`Map::from_space`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SpaceMap {
+    /// The map's name.
+    pub name: Option<String>,
+    /// Where the robot starts.
+    pub start: Point,
+    /// Where the robot must go.
+    pub goal: Point,
+    /// The robot radius the free space already allows for.
+    pub robot_radius: f64,
+    /// The free space.
+    pub space: FreeSpace,
+    /// The obstacles as the source gives them, before any growing (what a figure draws).
+    pub given: Vec<Polygon>,
+}
+
 /// Options of the map loader.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct MapOptions {
@@ -293,12 +315,56 @@ impl Map {
                 .collect(),
             boundary: rings.boundary,
             pinned_links: Vec::new(),
+            space: None,
             source: source.to_string(),
             holes: Vec::new(),
             given: rings.given,
         };
         validate::check_endpoints(&map, map.start, map.goal)?;
         Ok(map)
+    }
+
+    /// A map whose free space is `space` (its components' outer rings and holes, as
+    /// [`Map::from_rings`] takes them), kept for decomposing it
+    /// ([`Map::free_space`]).
+    ///
+    /// # Errors
+    /// As [`Map::from_rings`].
+    pub fn from_space(map: SpaceMap, source: &str) -> Result<Map, MapError> {
+        let (mut boundary, mut holes) = (Vec::new(), Vec::new());
+        for c in map.space.components() {
+            boundary.push(c.outer().clone());
+            holes.extend(c.holes().iter().cloned());
+        }
+        let mut out = Map::from_rings(
+            RingMap {
+                name: map.name,
+                start: map.start,
+                goal: map.goal,
+                robot_radius: map.robot_radius,
+                boundary,
+                holes,
+                given: map.given,
+            },
+            source,
+        )?;
+        out.space = Some(map.space);
+        Ok(out)
+    }
+
+    /// The free space with its components: the one the map was made with
+    /// ([`Map::from_space`]), or for a rectangular map the bounds minus the obstacles;
+    /// `None` for a map from bare rings ([`Map::from_rings`]).
+    pub fn free_space(&self) -> Option<FreeSpace> {
+        if let Some(space) = &self.space {
+            return Some(space.clone());
+        }
+        if !self.is_rectangular() {
+            return None;
+        }
+        let walls = Polygon::new(self.bounds.corners().to_vec()).ok()?;
+        let holes = self.obstacles.iter().map(|o| o.polygon.clone()).collect();
+        FreeSpace::from_parts(vec![Component::new(walls, holes)]).ok()
     }
 
     /// The outer rings of the free space (free inside) of a map from

@@ -332,6 +332,7 @@ pub(crate) fn validate(
         obstacles,
         pinned_links: spec.pinned_links.clone(),
         boundary: Vec::new(),
+        space: None,
         source: source.to_string(),
         holes,
         given: polygons,

@@ -69,3 +69,37 @@ fn maklink_cells_rebuilt_from_cells_give_the_same_global_lengths() {
         );
     }
 }
+
+/// The triangulation of a rectangular map's free space ([`Decomposition::triangulate`])
+/// and MAKLINK's decomposition are different cells over the same free space: the global
+/// shortest path (the paper map's 437.7698 among them) comes out the same on both.
+#[test]
+fn triangulated_free_space_gives_maklinks_global_lengths() {
+    let mut cases = vec![paper()];
+    for seed in 0..12 {
+        cases.push(random(5 + seed as usize * 4, 100 + seed, 0.5));
+    }
+    for (i, (map, dec)) in cases.into_iter().enumerate() {
+        let space = map
+            .free_space()
+            .expect("a rectangular map has a free space");
+        let tri = Decomposition::triangulate(&space).unwrap();
+        assert_eq!(tri.obstacles.len(), dec.obstacles.len());
+        let a = global_shortest_path(&dec, map.start(), map.goal()).unwrap();
+        let b = global_shortest_path(&tri, map.start(), map.goal()).unwrap();
+        assert!(
+            (a.length - b.length).abs() <= 1e-12 * a.length,
+            "case {i}: maklink {} vs triangulation {}",
+            a.length,
+            b.length
+        );
+        if i == 0 {
+            let published = rcpso_reference::reconstructed::GLOBAL_OPTIMUM;
+            assert!((b.length - published).abs() < 1e-4, "{}", b.length);
+        }
+        // The network graph and its corridor work on the triangulation too.
+        let d = dijkstra_path(&tri, map.start(), map.goal()).unwrap();
+        let through = exact_corridor(&d.corridor).unwrap();
+        assert!(through.length >= b.length - 1e-9 * b.length);
+    }
+}
