@@ -21,6 +21,7 @@ fn spec(obstacle: Vec<Point>, robot_radius: f64) -> MapSpec {
             min: Point::new(0.0, 0.0),
             max: Point::new(1000.0, 1000.0),
         },
+        boundary: None,
         obstacles: vec![obstacle],
         pinned_links: vec![],
     }

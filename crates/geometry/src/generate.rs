@@ -145,6 +145,7 @@ pub fn generate(options: &GenerateOptions) -> Result<MapSpec, GenerateError> {
             min: Point::new(0.0, 0.0),
             max: Point::new(size, size),
         },
+        boundary: None,
         obstacles,
         pinned_links: Vec::new(),
     })

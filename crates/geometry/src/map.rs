@@ -165,8 +165,11 @@ pub struct MapSpec {
     pub goal: Point,
     /// The robot's radius (0 when the obstacles are already grown).
     pub robot_radius: f64,
-    /// The workspace.
+    /// The workspace: with `boundary`, its bounding box.
     pub bounds: Bounds,
+    /// The free space's outer boundary, any simple polygon (either winding); `None`:
+    /// the walls of `bounds`.
+    pub boundary: Option<Vec<Point>>,
     /// The obstacles' vertices, in file order.
     pub obstacles: Vec<Vec<Point>>,
     /// The pinned links, in file order.
@@ -437,8 +440,10 @@ impl Map {
         &self.given
     }
 
-    /// The map as a spec of its own: obstacles as grown and merged, `robot_radius` 0
-    /// (so that loading [`MapSpec::to_toml`] of it gives this map back).
+    /// The map as a spec of its own: obstacles as grown and merged (or the free space's
+    /// holes), the boundary as computed where there is one outer ring, `robot_radius` 0
+    /// (so that loading [`MapSpec::to_toml`] of it gives this map back; a free space of
+    /// several components does not round-trip).
     pub fn to_spec(&self) -> MapSpec {
         MapSpec {
             name: self.name.clone(),
@@ -446,6 +451,10 @@ impl Map {
             goal: self.goal,
             robot_radius: 0.0,
             bounds: self.bounds,
+            boundary: match self.boundary.as_slice() {
+                [outer] => Some(outer.vertices().to_vec()),
+                _ => None,
+            },
             obstacles: self
                 .obstacles
                 .iter()

@@ -47,6 +47,11 @@ pub enum Place {
         /// The vertex's index in the obstacle's list.
         vertex: usize,
     },
+    /// A vertex of the `[boundary]` (its index in the file's list).
+    Boundary {
+        /// The vertex's index.
+        vertex: usize,
+    },
     /// An end of a pinned link (0 = `from`, 1 = `to`).
     PinnedLinkEnd {
         /// The link's index in the file.
@@ -65,6 +70,7 @@ impl fmt::Display for Place {
             Place::BoundsMin => f.write_str("bounds.min"),
             Place::BoundsMax => f.write_str("bounds.max"),
             Place::Vertex { obstacle, vertex } => write!(f, "obstacle {obstacle}, vertex {vertex}"),
+            Place::Boundary { vertex } => write!(f, "boundary vertex {vertex}"),
             Place::PinnedLinkEnd { link, end } => {
                 write!(
                     f,
@@ -235,6 +241,29 @@ pub enum MapErrorKind {
         /// Where it is.
         at: Point,
     },
+    /// A map with a `[boundary]` or obstacles on the walls has pinned links: those are
+    /// MAKLINK's, which needs rectangular bounds with obstacles clear of the walls.
+    #[error(
+        "pinned links need [bounds] with every obstacle clear of the walls (MAKLINK's maps); this map has a [boundary] or an obstacle on the walls"
+    )]
+    PinnedLinksNeedWalls,
+    /// The boundary crosses itself.
+    #[error("the boundary is not simple: its edges {}-{} and {}-{} meet", .first.0, .first.1, .second.0, .second.1)]
+    BoundaryNotSimple {
+        /// One edge (vertex indices in the file).
+        first: (usize, usize),
+        /// The other.
+        second: (usize, usize),
+    },
+    /// The boundary is not a valid polygon.
+    #[error("the boundary is not a polygon: {problem}")]
+    InvalidBoundary {
+        /// What is wrong.
+        problem: PolygonError,
+    },
+    /// The free space could not be computed.
+    #[error("free space: {0}")]
+    FreeSpace(crate::FreeSpaceError),
     /// A map given by its rings has no outer ring.
     #[error("the free space is empty (no outer ring)")]
     NoFreeSpace,

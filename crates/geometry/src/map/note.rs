@@ -38,6 +38,13 @@ pub enum NoteKind {
         /// Their total area.
         area: f64,
     },
+    /// An obstacle lies on or across the walls: the free space is the bounds minus
+    /// the obstacles, decomposed from cells (MAKLINK needs obstacles clear of the
+    /// walls).
+    WallContact {
+        /// The first such obstacle's index in the file.
+        obstacle: usize,
+    },
 }
 
 impl fmt::Display for NoteKind {
@@ -85,6 +92,10 @@ impl fmt::Display for NoteKind {
                 "{}: filled {holes} enclosed free space{} (area {area:.6})",
                 Sources(sources),
                 if *holes == 1 { "" } else { "s" }
+            ),
+            NoteKind::WallContact { obstacle } => write!(
+                f,
+                "obstacle {obstacle} lies on or across the walls: the free space is the bounds minus the obstacles, cut where they cross the walls (decomposed by triangulation; MAKLINK needs obstacles clear of the walls)"
             ),
         }
     }

@@ -14,7 +14,8 @@ struct RawMap {
     start: Spanned<Xy>,
     goal: Spanned<Xy>,
     robot_radius: Option<Spanned<f64>>,
-    bounds: RawBounds,
+    bounds: Option<Spanned<RawBounds>>,
+    boundary: Option<Spanned<RawObstacle>>,
     #[serde(default)]
     obstacle: Vec<Spanned<RawObstacle>>,
     #[serde(default)]
@@ -85,6 +86,8 @@ pub(crate) struct Lines {
     pub(crate) radius: Option<usize>,
     pub(crate) bounds_min: Option<usize>,
     pub(crate) bounds_max: Option<usize>,
+    pub(crate) boundary: Option<usize>,
+    boundary_vertices: Vec<Option<usize>>,
     obstacles: Vec<Option<usize>>,
     vertices: Vec<Vec<Option<usize>>>,
     pinned: Vec<Option<usize>>,
@@ -106,6 +109,15 @@ impl Lines {
             .copied()
             .flatten()
             .or_else(|| self.obstacle(o))
+    }
+
+    /// The line of boundary vertex `v`.
+    pub(crate) fn boundary_vertex(&self, v: usize) -> Option<usize> {
+        self.boundary_vertices
+            .get(v)
+            .copied()
+            .flatten()
+            .or(self.boundary)
     }
 
     /// The line of pinned link `l`.
@@ -178,12 +190,49 @@ pub(crate) fn parse(text: &str, source: &str) -> Result<(MapSpec, Lines), MapErr
             });
         }
     };
+    let schema = |line: Option<usize>, message: &str| MapError {
+        file: source.to_string(),
+        line,
+        kind: MapErrorKind::Schema {
+            message: message.to_string(),
+        },
+    };
+    let boundary: Option<Vec<Point>> = raw.boundary.as_ref().map(|b| {
+        b.get_ref()
+            .vertices
+            .iter()
+            .map(|v| point(*v.get_ref()))
+            .collect()
+    });
+    let bounds = match (&raw.bounds, &boundary) {
+        (Some(b), None) => Bounds {
+            min: point(*b.get_ref().min.get_ref()),
+            max: point(*b.get_ref().max.get_ref()),
+        },
+        (None, Some(ring)) => super::overlay::rings_bounds([ring.as_slice()]).ok_or_else(|| {
+            schema(
+                raw.boundary.as_ref().and_then(|b| index.of(b)),
+                "[boundary] has no vertices",
+            )
+        })?,
+        (Some(b), Some(_)) => {
+            return Err(schema(
+                index.of(b),
+                "give either [bounds] (a rectangle) or [boundary] (any simple polygon), not both",
+            ));
+        }
+        (None, None) => return Err(schema(None, "missing [bounds] or [boundary]")),
+    };
     let mut lines = Lines {
         start: index.of(&raw.start),
         goal: index.of(&raw.goal),
         radius: raw.robot_radius.as_ref().and_then(|r| index.of(r)),
-        bounds_min: index.of(&raw.bounds.min),
-        bounds_max: index.of(&raw.bounds.max),
+        bounds_min: raw.bounds.as_ref().and_then(|b| index.of(&b.get_ref().min)),
+        bounds_max: raw.bounds.as_ref().and_then(|b| index.of(&b.get_ref().max)),
+        boundary: raw.boundary.as_ref().and_then(|b| index.of(b)),
+        boundary_vertices: raw.boundary.as_ref().map_or_else(Vec::new, |b| {
+            b.get_ref().vertices.iter().map(|v| index.of(v)).collect()
+        }),
         ..Lines::default()
     };
     let mut obstacles = Vec::with_capacity(raw.obstacle.len());
@@ -213,10 +262,8 @@ pub(crate) fn parse(text: &str, source: &str) -> Result<(MapSpec, Lines), MapErr
         start: point(*raw.start.get_ref()),
         goal: point(*raw.goal.get_ref()),
         robot_radius: raw.robot_radius.map(|r| *r.get_ref()).unwrap_or(0.0),
-        bounds: Bounds {
-            min: point(*raw.bounds.min.get_ref()),
-            max: point(*raw.bounds.max.get_ref()),
-        },
+        bounds,
+        boundary,
         obstacles,
         pinned_links,
     };
@@ -230,7 +277,10 @@ struct OutMap<'a> {
     start: [f64; 2],
     goal: [f64; 2],
     robot_radius: f64,
-    bounds: OutBounds,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    bounds: Option<OutBounds>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    boundary: Option<OutObstacle>,
     #[serde(skip_serializing_if = "Vec::is_empty")]
     obstacle: Vec<OutObstacle>,
     #[serde(skip_serializing_if = "Vec::is_empty")]
@@ -265,10 +315,13 @@ pub(crate) fn to_toml(spec: &MapSpec) -> Result<String, toml::ser::Error> {
         start: xy(spec.start),
         goal: xy(spec.goal),
         robot_radius: spec.robot_radius,
-        bounds: OutBounds {
+        bounds: spec.boundary.is_none().then(|| OutBounds {
             min: xy(spec.bounds.min),
             max: xy(spec.bounds.max),
-        },
+        }),
+        boundary: spec.boundary.as_ref().map(|ring| OutObstacle {
+            vertices: ring.iter().map(|&p| xy(p)).collect(),
+        }),
         obstacle: spec
             .obstacles
             .iter()

@@ -7,8 +7,10 @@ use super::{
     Endpoint, LoadedMap, MAX_COORDINATE, MIN_MAGNITUDE, Map, MapError, MapErrorKind, MapOptions,
     MapSpec, Note, NoteKind, Obstacle, Place,
 };
+use crate::FreeSpace;
 use crate::grow::grow;
 use crate::maklink::{PinnedLinkProblem, validate_pinned_links};
+use crate::map::SpaceMap;
 use crate::polygon::Location;
 use crate::{Bounds, Point, Polygon};
 
@@ -167,7 +169,9 @@ pub(crate) fn validate(
         return Err(cx.err(lines.radius, MapErrorKind::NegativeRadius { radius: r }));
     }
 
-    // Obstacles one by one: clean-up, shape, bounds.
+    // Obstacles one by one: clean-up, shape, bounds. An obstacle on or across the
+    // walls (first found: `wall_contact`) makes the free space general.
+    let mut wall_contact: Option<usize> = None;
     let mut polygons: Vec<Polygon> = Vec::with_capacity(spec.obstacles.len());
     for (o, vs) in spec.obstacles.iter().enumerate() {
         let cleaned = clean_ring(vs);
@@ -223,13 +227,8 @@ pub(crate) fn validate(
                 },
             ));
         }
-        for &k in &kept {
-            if let Err(on_wall) = inside_bounds(&b, vs[k]) {
-                return Err(cx.err(
-                    lines.vertex(o, k),
-                    wall_error(o, &[o], Some(k), vs[k], false, on_wall),
-                ));
-            }
+        if wall_contact.is_none() && kept.iter().any(|&k| inside_bounds(&b, vs[k]).is_err()) {
+            wall_contact = Some(o);
         }
         let polygon = Polygon::new(ring).map_err(|problem| {
             cx.err(
@@ -255,21 +254,25 @@ pub(crate) fn validate(
                 },
             )
         })?;
-        if r > 0.0 {
-            for &p in grown.polygon.vertices() {
-                if let Err(on_wall) = inside_bounds(&b, p) {
-                    return Err(cx.err(
-                        lines.obstacle(o),
-                        wall_error(o, &[o], None, p, true, on_wall),
-                    ));
-                }
-            }
+        if r > 0.0
+            && wall_contact.is_none()
+            && grown
+                .polygon
+                .vertices()
+                .iter()
+                .any(|&p| inside_bounds(&b, p).is_err())
+        {
+            wall_contact = Some(o);
         }
         pieces.push(Piece {
             polygon: grown.polygon,
             sources: vec![o],
             holes: grown.filled_holes,
         });
+    }
+
+    if spec.boundary.is_some() || wall_contact.is_some() {
+        return general(&cx, spec, lines, options, polygons, wall_contact, notes);
     }
 
     // Merging.
@@ -474,4 +477,75 @@ fn free_in_rings(map: &Map, at: Point) -> bool {
         }
     }
     inside % 2 == 1
+}
+
+/// The general free space: the boundary (or the bounds' walls) shrunk by the robot
+/// radius, minus the grown obstacles, through the polygon boolean library
+/// ([`FreeSpace`]); for maps with a `[boundary]` or with obstacles on or across the
+/// walls. Such maps have no pinned links (MAKLINK's) and are decomposed from cells.
+fn general(
+    cx: &Ctx<'_>,
+    spec: &MapSpec,
+    lines: &Lines,
+    options: &MapOptions,
+    polygons: Vec<Polygon>,
+    wall_contact: Option<usize>,
+    mut notes: Vec<Note>,
+) -> Result<LoadedMap, MapError> {
+    if !spec.pinned_links.is_empty() {
+        return Err(cx.err(lines.pinned(0), MapErrorKind::PinnedLinksNeedWalls));
+    }
+    let boundary = match &spec.boundary {
+        Some(ring) => {
+            for (v, &p) in ring.iter().enumerate() {
+                cx.point(Place::Boundary { vertex: v }, lines.boundary_vertex(v), p)?;
+            }
+            let cleaned = clean_ring(ring);
+            let kept: Vec<Point> = cleaned.kept.iter().map(|&i| ring[i]).collect();
+            if let Some((i, j)) = find_self_intersection(&kept) {
+                let n = kept.len();
+                return Err(cx.err(
+                    lines.boundary_vertex(cleaned.kept[i]),
+                    MapErrorKind::BoundaryNotSimple {
+                        first: (cleaned.kept[i], cleaned.kept[(i + 1) % n]),
+                        second: (cleaned.kept[j], cleaned.kept[(j + 1) % n]),
+                    },
+                ));
+            }
+            Polygon::new(kept).map_err(|problem| {
+                cx.err(lines.boundary, MapErrorKind::InvalidBoundary { problem })
+            })?
+        }
+        None => Polygon::new(spec.bounds.corners().to_vec()).map_err(|problem| {
+            cx.err(lines.bounds_max, MapErrorKind::InvalidBoundary { problem })
+        })?,
+    };
+    if let Some(obstacle) = wall_contact.filter(|_| spec.boundary.is_none()) {
+        notes.push(cx.note(lines.obstacle(obstacle), NoteKind::WallContact { obstacle }));
+    }
+    let space = FreeSpace::with_options(&boundary, &polygons, spec.robot_radius, &options.grow)
+        .map_err(|e| cx.err(None, MapErrorKind::FreeSpace(e)))?;
+    let map = Map::from_space(
+        SpaceMap {
+            name: spec.name.clone(),
+            start: spec.start,
+            goal: spec.goal,
+            robot_radius: spec.robot_radius,
+            space,
+            given: polygons,
+        },
+        cx.source,
+    )
+    .map_err(|mut e| {
+        e.line = match e.kind {
+            MapErrorKind::PointNotFree {
+                point: Endpoint::Start,
+                ..
+            } => lines.start,
+            MapErrorKind::PointNotFree { .. } => lines.goal,
+            _ => None,
+        };
+        e
+    })?;
+    Ok(LoadedMap { map, notes })
 }

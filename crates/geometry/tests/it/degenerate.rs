@@ -27,6 +27,7 @@ fn spec(bounds: Bounds, obstacles: Vec<Vec<Point>>, pinned: Vec<PinnedLink>) -> 
         goal: Point::new(bounds.max.x - 0.01 * w, bounds.min.y + 0.01 * h),
         robot_radius: 0.0,
         bounds,
+        boundary: None,
         obstacles,
         pinned_links: pinned,
     }
@@ -76,10 +77,12 @@ fn a_vertex_at_any_offset_from_any_wall_is_refused_or_decomposes() {
             }
         }
     }
-    // Offset 0 is on the wall, and 5e-324 to 1e-200 are refused as tiny numbers; at the
-    // walls x = 0 and y = 0, 1e-15, 1e-12 and 1e-9 are accepted (6 maps); at x = 360 and
-    // y = 360, 360 - 1e-15 rounds onto the wall, and 1e-12 and 1e-9 remain (4 maps).
-    assert_eq!(accepted, 10);
+    // At the walls x = 0 and y = 0: offset 0 is on the wall, a general free space
+    // (triangulated, 2 maps); 5e-324 to 1e-200 are refused as tiny numbers; 1e-15, 1e-12
+    // and 1e-9 are accepted (6 maps). At x = 360 and y = 360, 360 - 0 and 360 minus
+    // 5e-324 to 1e-15 round onto the wall (general: 10 maps), and 1e-12 and 1e-9 remain
+    // (4 maps). Every accepted map decomposes soundly.
+    assert_eq!(accepted, 22);
 }
 
 /// What to do to a random convex obstacle.

@@ -136,7 +136,12 @@ pub fn check(d: &Decomposition) -> Result<(), String> {
         }
     }
     // Areas add up.
-    let total = area(&b.corners());
+    // The free space is the walls' rectangle or the outer rings, minus the holes.
+    let total = if d.boundary.is_empty() {
+        area(&b.corners())
+    } else {
+        d.boundary.iter().map(|r| area(r.vertices())).sum()
+    };
     let obstacle_area: f64 = obstacles.iter().map(|o| area(o)).sum();
     let cell_area: f64 = cells.iter().map(|c| area(c)).sum();
     if (cell_area - (total - obstacle_area)).abs() > 1e-9 * total {
@@ -230,7 +235,17 @@ pub fn accepted_and_sound(spec: &MapSpec) -> Result<Option<(Map, Decomposition)>
     let Ok(loaded) = Map::from_spec(spec, "generated", &MapOptions::default()) else {
         return Ok(None);
     };
-    let d = maklink(&loaded.map).map_err(|e| format!("accepted, then maklink: {e}"))?;
+    // Obstacles on or across the walls make a general free space: triangulated.
+    let d = if loaded.map.is_rectangular() {
+        maklink(&loaded.map).map_err(|e| format!("accepted, then maklink: {e}"))?
+    } else {
+        let space = loaded
+            .map
+            .free_space()
+            .ok_or("a loaded map has a free space")?;
+        Decomposition::triangulate(&space)
+            .map_err(|e| format!("accepted, then triangulate: {e}"))?
+    };
     check(&d)?;
     for p in [loaded.map.start(), loaded.map.goal()] {
         let in_a_cell = d.cells.iter().any(|c| {

@@ -346,6 +346,7 @@ mod properties {
                 goal: pt(99.0, 99.0),
                 robot_radius: radius,
                 bounds: Bounds { min: pt(0.0, 0.0), max: pt(100.0, 100.0) },
+                boundary: None,
                 obstacles,
                 pinned_links: Vec::new(),
             };

@@ -84,6 +84,7 @@ fn frame(head: &str) -> String {
 mod refusals;
 mod repairs;
 mod rings;
+mod walls;
 
 // ---------------------------------------------------------------------------------
 // Accepted input.
@@ -136,6 +137,7 @@ fn spec_path_and_toml_round_trip() {
             min: pt(0.0, 0.0),
             max: pt(10.0, 10.0),
         },
+        boundary: None,
         obstacles: vec![vec![pt(4.0, 4.0), pt(6.0, 4.0), pt(6.0, 6.0), pt(4.0, 6.0)]],
         pinned_links: vec![],
     };

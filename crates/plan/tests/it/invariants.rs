@@ -81,6 +81,37 @@ pub fn enters(a: Point, b: Point, ring: &[Point], margin: f64) -> bool {
     })
 }
 
+/// Whether segment `a`–`b` passes outside the polygon `ring` further than `margin`
+/// from its boundary: [`enters`] with the outside for the inside.
+pub fn leaves(a: Point, b: Point, ring: &[Point], margin: f64) -> bool {
+    let mut cuts = vec![0.0, 1.0];
+    for (k, &c) in ring.iter().enumerate() {
+        let d = ring[(k + 1) % ring.len()];
+        let denominator = (b - a).perp(&(d - c));
+        if denominator != 0.0 {
+            let t = (c - a).perp(&(d - c)) / denominator;
+            let s = (c - a).perp(&(b - a)) / denominator;
+            if (0.0..=1.0).contains(&t) && (-1e-12..=1.0 + 1e-12).contains(&s) {
+                cuts.push(t);
+            }
+        }
+    }
+    cuts.sort_by(f64::total_cmp);
+    cuts.windows(2).any(|w| {
+        let m = a + (b - a) * ((w[0] + w[1]) / 2.0);
+        !strictly_inside(m, ring, 0.0) && !within(m, ring, margin)
+    })
+}
+
+/// Within `margin` of the ring's boundary.
+fn within(p: Point, ring: &[Point], margin: f64) -> bool {
+    (0..ring.len()).any(|k| {
+        let (c, d) = (ring[k], ring[(k + 1) % ring.len()]);
+        let t = ((p - c).dot(&(d - c)) / (d - c).norm_squared()).clamp(0.0, 1.0);
+        (p - (c + (d - c) * t)).norm() <= margin
+    })
+}
+
 /// Inside the ring (even-odd) and more than `margin` from its boundary.
 fn strictly_inside(p: Point, ring: &[Point], margin: f64) -> bool {
     let mut inside = false;
@@ -137,6 +168,9 @@ fn boxes_overlap(a: Point, b: Point, c: Point, d: Point) -> bool {
 
 /// The loader's promises about a map it accepted (see `rcpso_geometry::map`).
 pub fn check_map(map: &Map) -> Result<(), String> {
+    if !map.is_rectangular() {
+        return check_general_map(map);
+    }
     let b = map.bounds();
     let rings: Vec<&[Point]> = map
         .obstacles()
@@ -218,6 +252,43 @@ pub fn check_map(map: &Map) -> Result<(), String> {
     }
 }
 
+/// A map with a free space of its own (a `[boundary]`, or obstacles on the walls): its
+/// free space exists, start and goal are strictly inside an odd number of its rings
+/// (this module's winding numbers), and a one-component map's TOML loads back with the
+/// same rings. (Holes may nest here: a component can lie in another's hole.)
+fn check_general_map(map: &Map) -> Result<(), String> {
+    let space = map
+        .free_space()
+        .ok_or("a general map without a free space")?;
+    for (name, p) in [("start", map.start()), ("goal", map.goal())] {
+        let mut inside = 0;
+        for c in space.components() {
+            for (_, ring) in c.rings() {
+                match winding(ring.vertices(), p) {
+                    None => return Err(format!("{name} {p:?} is on a ring")),
+                    Some(0) => {}
+                    Some(_) => inside += 1,
+                }
+            }
+        }
+        if inside % 2 == 0 {
+            return Err(format!("{name} {p:?} is not in the free space"));
+        }
+    }
+    if space.components().len() == 1 {
+        let text = map
+            .to_spec()
+            .to_toml()
+            .map_err(|e| format!("to_toml: {e}"))?;
+        match Map::from_toml_str(&text, "round trip", &MapOptions::default()) {
+            Ok(back) if back.map.free_space() == Some(space) => {}
+            Ok(_) => return Err(format!("the round trip changed the free space:\n{text}")),
+            Err(e) => return Err(format!("the round trip was refused: {e}\n{text}")),
+        }
+    }
+    Ok(())
+}
+
 /// Equal but for where the obstacles came from (a reloaded merged obstacle has one
 /// source).
 fn same_geometry(a: &Map, b: &Map) -> bool {
@@ -297,12 +368,23 @@ pub fn check_pipeline(text: &str) -> Result<Outcome, String> {
             let r = match plan(&map, &d, &settings(corridor, algorithm)) {
                 Ok(r) => r,
                 Err(PlanningError::OverBudget { .. }) => continue,
+                Err(PlanningError::Plan(rcpso_plan::graph::PlanError::Unreachable))
+                    if apart(&map) =>
+                {
+                    continue;
+                }
                 Err(e) => return Err(format!("{what}: plan: {e}")),
             };
             check_record(&map, &r, tolerance, margin).map_err(|e| format!("{what}: {e}"))?;
         }
     }
     Ok(Outcome::Planned(d.links.len()))
+}
+
+/// Whether start and goal lie in different components of a general map's free space.
+fn apart(map: &Map) -> bool {
+    map.free_space()
+        .is_some_and(|s| s.component_of(map.start()) != s.component_of(map.goal()))
 }
 
 /// The record's paths and lengths (see the module docs).
@@ -323,6 +405,17 @@ fn check_record(map: &Map, r: &PlanRecord, tolerance: f64, margin: f64) -> Resul
                 if enters(w[0], w[1], o.polygon.vertices(), margin) {
                     return Err(format!("{name}: {} -> {} enters obstacle {i}", w[0], w[1]));
                 }
+            }
+            if !map.boundary().is_empty()
+                && map
+                    .boundary()
+                    .iter()
+                    .all(|r| leaves(w[0], w[1], r.vertices(), margin))
+            {
+                return Err(format!(
+                    "{name}: {} -> {} leaves the free space",
+                    w[0], w[1]
+                ));
             }
         }
     }

@@ -256,6 +256,7 @@ fn big_spec(ring: Vec<Point>) -> MapSpec {
             min: pt(0.0, 0.0),
             max: pt(200.0, 200.0),
         },
+        boundary: None,
         obstacles: vec![ring],
         pinned_links: vec![],
     }
