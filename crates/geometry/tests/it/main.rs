@@ -5,3 +5,4 @@ mod invariants;
 mod maklink;
 mod map;
 mod pinned;
+mod space;
