@@ -9,17 +9,21 @@
 //! the diagonal stay convex or become straight; a straight vertex stays in its cell,
 //! since the neighbour across has a vertex there (dropping it would make a
 //! T-junction). Cell vertices are ring vertices only: the triangulation adds none.
+//! Where two components touch, a vertex of one lying on an edge of the other is a
+//! vertex of the other's cells too (straight there).
 
 use std::collections::{BTreeMap, HashMap};
 
 use spade::handles::FixedVertexHandle;
 use spade::{ConstrainedDelaunayTriangulation, InsertionError, Point2, Triangulation};
 
-use crate::Point;
-use crate::Polygon;
+use rstar::RTree;
+
+use crate::map::ring::{Boxed, polygon_box};
 use crate::polygon::PolygonError;
-use crate::predicates::{Orientation, orient};
+use crate::predicates::{Orientation, on_segment, orient};
 use crate::space::{FreeSpace, RingId};
+use crate::{Point, Polygon};
 
 /// Why the cells could not be made (not expected for a valid [`FreeSpace`]).
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -81,9 +85,39 @@ fn vertex_error(component: usize, at: Point, e: InsertionError) -> CdtError {
 /// case), then O(n) for classifying the triangles by a flood fill and O(n log n) for
 /// sorting the diagonals and the cells; each merge is O(1).
 pub fn convex_cells(space: &FreeSpace) -> Result<Vec<Polygon>, CdtError> {
+    let components = space.components();
+    // Components may touch: a vertex of one on an edge of another. That point goes
+    // into the other's triangulation too (splitting its edge), or its cells would
+    // meet the first one's in a T-junction.
+    let boxes: Vec<Boxed> = components
+        .iter()
+        .enumerate()
+        .map(|(id, c)| Boxed {
+            env: polygon_box(c.outer()),
+            id,
+        })
+        .collect();
+    let tree = RTree::bulk_load(boxes.clone());
     let mut out = Vec::new();
-    for (ci, c) in space.components().iter().enumerate() {
-        out.extend(component_cells(ci, c.rings())?);
+    for (ci, c) in components.iter().enumerate() {
+        let mut extra: Vec<Point> = Vec::new();
+        for other in tree.locate_in_envelope_intersecting(&boxes[ci].env) {
+            if other.id == ci {
+                continue;
+            }
+            for (_, ring) in components[other.id].rings() {
+                for &v in ring.vertices() {
+                    let on_edge = c.rings().any(|(_, r)| {
+                        r.edges()
+                            .any(|(a, b)| v != a && v != b && on_segment(a, b, v))
+                    });
+                    if on_edge {
+                        extra.push(v);
+                    }
+                }
+            }
+        }
+        out.extend(component_cells(ci, c.rings(), &extra)?);
     }
     Ok(out)
 }
@@ -94,6 +128,7 @@ type Cdt = ConstrainedDelaunayTriangulation<Point2<f64>>;
 fn component_cells<'a>(
     ci: usize,
     rings: impl Iterator<Item = (RingId, &'a Polygon)>,
+    extra: &[Point],
 ) -> Result<Vec<Polygon>, CdtError> {
     let rings: Vec<(RingId, &Polygon)> = rings.collect();
     let mut cdt = Cdt::new();
@@ -107,6 +142,10 @@ fn component_cells<'a>(
             hs.push(h);
         }
         handles.push(hs);
+    }
+    for &p in extra {
+        cdt.insert(Point2::new(p.x, p.y))
+            .map_err(|e| vertex_error(ci, p, e))?;
     }
     for ((id, _), hs) in rings.iter().zip(&handles) {
         let n = hs.len();

@@ -71,3 +71,29 @@ fn a_hole_vertex_on_the_outer_edge_splits_it_conformingly() {
         .count();
     assert!(at >= 2, "{c:?}");
 }
+
+#[test]
+fn touching_components_conform() {
+    // The triangle's apex (2, 1) lies on the square's right edge.
+    let square = rect(0.0, 0.0, 2.0, 2.0);
+    let triangle = Polygon::new(vec![p(2.0, 1.0), p(4.0, 0.0), p(4.0, 2.0)]).unwrap();
+    let s = FreeSpace::from_parts(vec![
+        Component::new(square, vec![]),
+        Component::new(triangle, vec![]),
+    ])
+    .unwrap();
+    let c = convex_cells(&s).unwrap();
+    assert_eq!(c.len(), 2);
+    assert_eq!(
+        c[0].vertices(),
+        &[
+            p(0.0, 0.0),
+            p(2.0, 0.0),
+            p(2.0, 1.0),
+            p(2.0, 2.0),
+            p(0.0, 2.0)
+        ],
+        "the square keeps a straight vertex where the triangle touches it"
+    );
+    assert_eq!(c[1].vertices(), &[p(4.0, 0.0), p(4.0, 2.0), p(2.0, 1.0)]);
+}
