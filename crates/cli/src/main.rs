@@ -8,6 +8,7 @@
 #![allow(clippy::print_stdout, clippy::print_stderr)]
 
 mod cmd;
+mod load;
 mod output;
 
 use std::process::ExitCode;
@@ -16,10 +17,14 @@ use clap::{CommandFactory as _, FromArgMatches as _, Parser, Subcommand};
 
 /// Where the map format is described, under the help of every command that reads a map.
 const MAP_HELP: &str = "\
-Map files are TOML: `start`, `goal`, `[bounds]` with `min` and `max`, any number of
-`[[obstacle]]` with `vertices`, and optionally `name`, `robot_radius` and
-`[[pinned_link]]`s. The format, and what the loader refuses or repairs, is the README's
-\"Map files\" section; examples are in maps/ (maps/paper.toml is the paper's map).";
+Map files are chosen by extension (--format overrides). TOML (.toml): `start`, `goal`,
+`[bounds]` with `min` and `max`, any number of `[[obstacle]]` with `vertices`, and
+optionally `name`, `robot_radius` and `[[pinned_link]]`s; the format, and what the loader
+refuses or repairs, is the README's \"Map files\" section. Navigation meshes (.mesh,
+Polyanya versions 2 and 3): the traversable faces are the free space and its convex
+decomposition; give --start X,Y --goal X,Y. Moving AI grids (.map), ROS maps (.yaml) and
+GeoJSON (.geojson): see the README's \"Real maps\" section. Examples are in maps/
+(maps/paper.toml is the paper's map).";
 
 /// Global path planning for mobile robots among polygonal obstacles (MAKLINK + RCPSO).
 #[derive(Parser)]
@@ -56,6 +61,19 @@ enum Command {
     /// keeps their full f64 precision.
     #[command(after_help = MAP_HELP)]
     Plan(cmd::plan::Args),
+    /// Run a scenario file's queries on one map: the global shortest path of each.
+    ///
+    /// The map's free space and decomposition are built once (preprocess_ms, reading
+    /// the map file included); each query is timed in-process. On a Moving AI .map,
+    /// start and goal are cell centres (x + 0.5, y + 0.5); otherwise the coordinates as
+    /// given. The text output lists the queries whose length differs from the file's by
+    /// more than 1e-6 relative; for a grid scenario (its map a .map), whose lengths are
+    /// 8-connected optima, it compares the any-angle lengths with them instead and lists
+    /// the longer ones. --json prints {"map", "preprocess_ms", "queries": [{"start",
+    /// "goal", "length" (null: no path), "expected", "us"}], "summary": {"count",
+    /// "no_path", "median_us", "p99_us"}}.
+    #[command(after_help = MAP_HELP)]
+    Scen(cmd::scen::Args),
 }
 
 /// An error with the exit status it calls for.
@@ -103,6 +121,7 @@ fn main() -> ExitCode {
         Command::Check(args) => cmd::check::run(args),
         Command::Maklink(args) => cmd::maklink::run(args),
         Command::Generate(args) => cmd::generate::run(args),
+        Command::Scen(args) => cmd::scen::run(args),
         Command::Plan(args) => match matches.subcommand_matches("plan") {
             Some(given) => cmd::plan::run(args, given),
             None => Err(Failure::Internal(anyhow::anyhow!("no matches for `plan`"))),

@@ -1,21 +1,22 @@
 //! `rcpso check MAP`.
 
-use std::path::PathBuf;
-
 use std::fmt::Write as _;
 
+use crate::load::{self, Endpoints, MapInput};
 use crate::output::Decimals;
 use crate::{Failure, emit};
 
 /// Validate a map file and print a summary.
 #[derive(clap::Args)]
 pub(crate) struct Args {
-    /// The map file (TOML).
-    map: PathBuf,
+    #[command(flatten)]
+    input: MapInput,
+    #[command(flatten)]
+    ends: Endpoints,
 }
 
 pub(crate) fn run(args: Args) -> Result<(), Failure> {
-    let map = super::load_map(&args.map)?;
+    let map = load::read(&args.input)?.map(&args.ends, false)?;
     let vertices: usize = map.obstacles().iter().map(|o| o.polygon.len()).sum();
     let merged = map
         .obstacles()
@@ -24,7 +25,7 @@ pub(crate) fn run(args: Args) -> Result<(), Failure> {
         .count();
     let n = Decimals::new(&map.bounds());
     let mut out = String::new();
-    writeln!(out, "{}: ok", args.map.display())?;
+    writeln!(out, "{}: ok", args.input.map.display())?;
     if let Some(name) = map.name() {
         writeln!(out, "  name:         {name}")?;
     }

@@ -6,14 +6,19 @@ use std::path::PathBuf;
 use rcpso_plan::MapFigure;
 use rcpso_plan::geometry::{Decomposition, LinkKind};
 
+use crate::load::{self, DecompositionOpt, Endpoints, MapInput};
 use crate::output::{Decimals, DecompositionJson};
 use crate::{Failure, emit};
 
 /// Build the MAKLINK decomposition of a map: free links and convex cells.
 #[derive(clap::Args)]
 pub(crate) struct Args {
-    /// The map file (TOML).
-    map: PathBuf,
+    #[command(flatten)]
+    input: MapInput,
+    #[command(flatten)]
+    ends: Endpoints,
+    #[command(flatten)]
+    decomposition: DecompositionOpt,
     /// Print the decomposition as JSON on stdout (links, cells, obstacles), every
     /// coordinate with its full f64 precision (text output rounds them).
     #[arg(long)]
@@ -25,10 +30,11 @@ pub(crate) struct Args {
 
 pub(crate) fn run(args: Args) -> Result<(), Failure> {
     if let Some(svg) = &args.svg {
-        super::refuse_overwriting_inputs(svg, &[&args.map])?;
+        super::refuse_overwriting_inputs(svg, &[&args.input.map])?;
     }
-    let map = super::load_map(&args.map)?;
-    let d = super::decompose(&map, &args.map)?;
+    let source = load::read(&args.input)?;
+    let map = source.map(&args.ends, false)?;
+    let d = source.decomposition(args.decomposition.decomposition)?;
     if let Some(svg) = &args.svg {
         let title = format!(
             "{}: {} free links, {} cells",
@@ -51,12 +57,13 @@ pub(crate) fn run(args: Args) -> Result<(), Failure> {
         let n = Decimals::new(&map.bounds());
         writeln!(
             out,
-            "{}: {} free links ({} pinned, {} obstacle, {} wall), {} cells",
-            args.map.display(),
+            "{}: {} free links ({} pinned, {} obstacle, {} wall, {} shared), {} cells",
+            args.input.map.display(),
             d.links.len(),
             count(&d, LinkKind::Pinned),
             count(&d, LinkKind::Obstacle),
             count(&d, LinkKind::Wall),
+            count(&d, LinkKind::Shared),
             d.cells.len()
         )?;
         for (i, l) in d.links.iter().enumerate() {

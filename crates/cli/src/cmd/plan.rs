@@ -8,10 +8,12 @@ use clap::{ArgMatches, ValueEnum};
 use rcpso_plan::MapFigure;
 use rcpso_plan::PlanningError;
 use rcpso_plan::geometry::{Decomposition, Map};
+use rcpso_plan::graph::PlanError;
 use rcpso_plan::optimizer::inertia::{DEFAULT_W_MAX, DEFAULT_W_MIN, PAPER_W};
 use rcpso_plan::optimizer::{Inertia, RandomFactors};
 use rcpso_plan::{Algorithm, CorridorChoice, DEFAULT_MAX_WORK, PlanRecord, PlanSettings, plan};
 
+use crate::load::{self, DecompositionOpt, Endpoints, MapInput};
 use crate::output::Decimals;
 use crate::{Failure, bad_input, emit};
 
@@ -56,8 +58,12 @@ enum FactorsArg {
 /// The arguments of `rcpso plan` (its help is the `Plan` command's, in main.rs).
 #[derive(clap::Args)]
 pub(crate) struct Args {
-    /// The map file (TOML).
-    map: PathBuf,
+    #[command(flatten)]
+    input: MapInput,
+    #[command(flatten)]
+    ends: Endpoints,
+    #[command(flatten)]
+    decomposition: DecompositionOpt,
     /// Which corridor to optimize.
     #[arg(long, value_enum, default_value = "dijkstra")]
     corridor: CorridorArg,
@@ -230,12 +236,17 @@ fn refuse_ignored_flags(args: &Args, given: &ArgMatches) -> Result<(), Failure> 
 pub(crate) fn run(args: Args, given: &ArgMatches) -> Result<(), Failure> {
     refuse_ignored_flags(&args, given)?;
     if let Some(svg) = &args.svg {
-        super::refuse_overwriting_inputs(svg, &[&args.map])?;
+        super::refuse_overwriting_inputs(svg, &[&args.input.map])?;
     }
-    let map = super::load_map(&args.map)?;
-    let d = super::decompose(&map, &args.map)?;
+    let source = load::read(&args.input)?;
+    let map = source.map(&args.ends, true)?;
+    let d = source.decomposition(args.decomposition.decomposition)?;
     let record = plan(&map, &d, &args.settings()).map_err(|e| match e {
         // Bad settings and unreachable goals are the input's fault.
+        PlanningError::Plan(PlanError::Unreachable) => bad_input(anyhow::anyhow!(
+            "{}: no path: start and goal lie in different connected parts of the free space",
+            args.input.map.display()
+        )),
         PlanningError::Plan(_) | PlanningError::Optimizer(_) | PlanningError::Map(_) => {
             bad_input(e)
         }

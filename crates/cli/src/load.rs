@@ -1,0 +1,393 @@
+//! Map files of every format: read and parsed into a [`Source`] (the free space, and the
+//! file's own cells where it has them), then a [`Map`] with start and goal and a
+//! [`Decomposition`] as the command line chooses.
+//!
+//! Formats by extension (`--format` overrides): `.toml` (today's map files), `.mesh`
+//! (Polyanya navigation meshes: the traversable faces are the free space and already a
+//! convex decomposition), `.map`, `.yaml`/`.yml`, `.geojson` (see [`foreign_map`]).
+//! Decompositions: `auto` (the mesh's own cells for a `.mesh`, MAKLINK for a
+//! rectangular map, a triangulation otherwise), `maklink`, `mesh`, `cdt` (see
+//! [`triangulate`]).
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context as _, anyhow};
+use clap::ValueEnum;
+use rcpso_plan::geometry::maklink::{MaklinkError, maklink};
+use rcpso_plan::geometry::map::{LoadedMap, MapOptions, RingMap};
+use rcpso_plan::geometry::{Decomposition, Map, Point, Polygon};
+
+use crate::{Failure, bad_input};
+
+/// A map file's format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub(crate) enum Format {
+    /// rcpso's TOML map files.
+    Toml,
+    /// Polyanya navigation meshes, versions 2 and 3.
+    Mesh,
+    /// Moving AI grid maps.
+    Map,
+    /// ROS map_server maps (YAML and its PGM or PNG image).
+    Yaml,
+    /// GeoJSON polygons.
+    Geojson,
+}
+
+impl Format {
+    /// The format a file's extension names.
+    fn of(path: &Path) -> Result<Format, Failure> {
+        let ext = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(str::to_ascii_lowercase);
+        match ext.as_deref() {
+            Some("toml") => Ok(Format::Toml),
+            Some("mesh") => Ok(Format::Mesh),
+            Some("map") => Ok(Format::Map),
+            Some("yaml" | "yml") => Ok(Format::Yaml),
+            Some("geojson") => Ok(Format::Geojson),
+            _ => Err(bad_input(anyhow!(
+                "{}: cannot tell the map format from the file's extension (.toml, .mesh, \
+                 .map, .yaml, .yml, .geojson): give --format toml|mesh|map|yaml|geojson",
+                path.display()
+            ))),
+        }
+    }
+}
+
+/// Which decomposition of the free space to plan on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub(crate) enum DecompositionArg {
+    /// The mesh's own cells for a .mesh file, MAKLINK for a rectangular map, a
+    /// triangulation (cdt) otherwise.
+    Auto,
+    /// The paper's MAKLINK links (rectangular maps only).
+    Maklink,
+    /// The navigation mesh's own convex faces (.mesh files only).
+    Mesh,
+    /// A constrained Delaunay triangulation of the free space.
+    Cdt,
+}
+
+/// The map file and its format (flattened into every command that reads a map).
+#[derive(clap::Args)]
+pub(crate) struct MapInput {
+    /// The map file: .toml, .mesh, .map, .yaml/.yml or .geojson (see --format).
+    pub(crate) map: PathBuf,
+    /// The map file's format, when its extension does not say.
+    #[arg(long, value_enum)]
+    format: Option<Format>,
+}
+
+/// Start and goal from the command line.
+#[derive(clap::Args)]
+pub(crate) struct Endpoints {
+    /// Where the robot starts, as X,Y; needed where the map file has no start, and
+    /// overrides the file's.
+    #[arg(long, value_name = "X,Y", value_parser = parse_point, allow_hyphen_values = true)]
+    start: Option<Point>,
+    /// Where the robot must go, as X,Y; needed where the map file has no goal, and
+    /// overrides the file's.
+    #[arg(long, value_name = "X,Y", value_parser = parse_point, allow_hyphen_values = true)]
+    goal: Option<Point>,
+}
+
+/// The decomposition choice (flattened into the commands that decompose).
+#[derive(clap::Args)]
+pub(crate) struct DecompositionOpt {
+    /// Which convex decomposition of the free space to use.
+    #[arg(long, value_enum, default_value = "auto")]
+    pub(crate) decomposition: DecompositionArg,
+}
+
+/// `X,Y` as a point with finite coordinates.
+fn parse_point(s: &str) -> Result<Point, String> {
+    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
+    let [x, y] = parts[..] else {
+        return Err(format!(
+            "expected X,Y (two numbers and a comma), found {s:?}"
+        ));
+    };
+    let number = |t: &str| match t.parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        _ => Err(format!("{t:?} is not a finite number (expected X,Y)")),
+    };
+    Ok(Point::new(number(x)?, number(y)?))
+}
+
+/// A free space given by its rings, as a mesh or a traced grid gives it.
+pub(crate) struct FreeSpace {
+    /// The map's name.
+    pub(crate) name: Option<String>,
+    /// Outer rings, free inside.
+    pub(crate) boundary: Vec<Polygon>,
+    /// Holes, free outside.
+    pub(crate) holes: Vec<Polygon>,
+    /// The obstacles as the file gives them (what a figure draws).
+    pub(crate) given: Vec<Polygon>,
+    /// The robot radius the rings already allow for.
+    pub(crate) robot_radius: f64,
+    /// The file's start, if it has one.
+    pub(crate) start: Option<Point>,
+    /// The file's goal, if it has one.
+    pub(crate) goal: Option<Point>,
+}
+
+/// What a map file holds.
+pub(crate) enum Content {
+    /// A TOML map: a rectangle with obstacles, start and goal.
+    Toml(Map),
+    /// A free space by its rings, with the file's own convex cells where it has them
+    /// (a navigation mesh's faces).
+    Rings {
+        /// The free space.
+        free: FreeSpace,
+        /// The file's own decomposition.
+        cells: Option<Decomposition>,
+    },
+}
+
+/// A map file, read and parsed.
+pub(crate) struct Source {
+    /// The file, as given (messages name it so).
+    pub(crate) path: PathBuf,
+    /// Its format.
+    pub(crate) format: Format,
+    /// What it holds.
+    pub(crate) content: Content,
+}
+
+/// Reads and parses a map file (notes of the TOML loader's repairs go to stderr).
+pub(crate) fn read(input: &MapInput) -> Result<Source, Failure> {
+    let path = &input.map;
+    let format = match input.format {
+        Some(f) => f,
+        None => Format::of(path)?,
+    };
+    let bytes = std::fs::read(path)
+        .with_context(|| format!("cannot read map file {}", path.display()))
+        .map_err(bad_input)?;
+    let content = match format {
+        Format::Toml => Content::Toml(toml_map(path, &bytes)?),
+        Format::Mesh => mesh(path, &bytes)?,
+        Format::Map | Format::Yaml | Format::Geojson => foreign_map(format, path, &bytes)?,
+    };
+    Ok(Source {
+        path: path.clone(),
+        format,
+        content,
+    })
+}
+
+fn utf8<'a>(path: &Path, bytes: &'a [u8]) -> Result<&'a str, Failure> {
+    std::str::from_utf8(bytes)
+        .map_err(|e| bad_input(anyhow!("{}: not UTF-8 text ({e})", path.display())))
+}
+
+fn toml_map(path: &Path, bytes: &[u8]) -> Result<Map, Failure> {
+    let text = utf8(path, bytes)?;
+    let LoadedMap { map, notes } =
+        Map::from_toml_str(text, &path.display().to_string(), &MapOptions::default())
+            .map_err(bad_input)?;
+    for note in notes {
+        eprintln!("rcpso: {note}");
+    }
+    Ok(map)
+}
+
+/// A navigation mesh: its traversable faces are the free space's cells.
+fn mesh(path: &Path, bytes: &[u8]) -> Result<Content, Failure> {
+    let shown = path.display();
+    let mesh = rcpso_formats::parse_mesh(utf8(path, bytes)?)
+        .map_err(|e| bad_input(anyhow!("{shown}: {e}")))?;
+    let mut cells = Vec::new();
+    for (i, p) in mesh.polygons().iter().enumerate() {
+        if p.traversable() {
+            let cell = Polygon::new(mesh.polygon_points(i))
+                .map_err(|e| bad_input(anyhow!("{shown}: polygon {i}: {e}")))?;
+            cells.push(cell);
+        }
+    }
+    let d = Decomposition::from_cells(cells)
+        .map_err(|e| bad_input(anyhow!("{shown}: {e} (cells count traversable polygons)")))?;
+    let free = FreeSpace {
+        name: path.file_stem().map(|s| s.to_string_lossy().into_owned()),
+        boundary: d.boundary.clone(),
+        holes: d.obstacles.clone(),
+        given: d.obstacles.clone(),
+        robot_radius: 0.0,
+        start: None,
+        goal: None,
+    };
+    Ok(Content::Rings {
+        free,
+        cells: Some(d),
+    })
+}
+
+// ---------------------------------------------------------------------------------------
+// Hooks for the library functions that are not wired in yet (issue 10). Fill these two
+// in; nothing else in the command line needs to change.
+// ---------------------------------------------------------------------------------------
+
+/// HOOK: a Moving AI `.map`, a ROS `.yaml` or a `.geojson` file as a free space (and its
+/// triangulation, if the conversion makes one). `bytes` is the file's content; a ROS map
+/// reads its image relative to `path`.
+fn foreign_map(format: Format, path: &Path, bytes: &[u8]) -> Result<Content, Failure> {
+    let _ = bytes;
+    let what = match format {
+        Format::Map => "Moving AI grid",
+        Format::Yaml => "ROS map_server",
+        _ => "GeoJSON",
+    };
+    Err(bad_input(anyhow!(
+        "{}: {} maps are not wired yet (the free space of a {what} file comes with issue 10)",
+        path.display(),
+        format_name(format),
+    )))
+}
+
+/// HOOK: a triangulation (`--decomposition cdt`) of a source's free space.
+fn triangulate(source: &Source) -> Result<Decomposition, Failure> {
+    Err(bad_input(anyhow!(
+        "{}: --decomposition cdt is not wired yet (the triangulation of a free space comes \
+         with issue 10); use --decomposition {}",
+        source.path.display(),
+        match source.content {
+            Content::Toml(_) => "maklink",
+            Content::Rings { .. } => "mesh on a .mesh file",
+        }
+    )))
+}
+
+// ---------------------------------------------------------------------------------------
+
+impl Source {
+    /// The map with start and goal: the command line's where given, else the file's.
+    /// Where neither gives one, `required` refuses (naming the flags); otherwise a point
+    /// inside the first cell stands for both (said on stderr), for the commands that
+    /// look at the map only.
+    pub(crate) fn map(&self, ends: &Endpoints, required: bool) -> Result<Map, Failure> {
+        let shown = self.path.display().to_string();
+        match &self.content {
+            Content::Toml(map) => {
+                if ends.start.is_none() && ends.goal.is_none() {
+                    return Ok(map.clone());
+                }
+                let start = ends.start.unwrap_or(map.start());
+                let goal = ends.goal.unwrap_or(map.goal());
+                map.with_endpoints(start, goal).map_err(bad_input)
+            }
+            Content::Rings { free, cells } => {
+                let start = ends.start.or(free.start);
+                let goal = ends.goal.or(free.goal);
+                let (start, goal) = match (start, goal) {
+                    (Some(s), Some(g)) => (s, g),
+                    _ if !required && cells.is_some() => {
+                        let c = cells.as_ref().map(first_cell_point);
+                        let p = c.flatten().unwrap_or(Point::origin());
+                        eprintln!(
+                            "rcpso: {shown} has no start or goal: using ({}, {}) for both (give --start X,Y --goal X,Y)",
+                            p.x, p.y
+                        );
+                        (start.unwrap_or(p), goal.unwrap_or(p))
+                    }
+                    _ => {
+                        let missing: Vec<&str> = [("--start X,Y", start), ("--goal X,Y", goal)]
+                            .into_iter()
+                            .filter(|(_, p)| p.is_none())
+                            .map(|(flag, _)| flag)
+                            .collect();
+                        return Err(bad_input(anyhow!(
+                            "{shown}: the {} file has no {}: give {}",
+                            format_name(self.format),
+                            if missing.len() == 2 {
+                                "start or goal"
+                            } else if start.is_none() {
+                                "start"
+                            } else {
+                                "goal"
+                            },
+                            missing.join(" ")
+                        )));
+                    }
+                };
+                let rings = RingMap {
+                    name: free.name.clone(),
+                    start,
+                    goal,
+                    robot_radius: free.robot_radius,
+                    boundary: free.boundary.clone(),
+                    holes: free.holes.clone(),
+                    given: free.given.clone(),
+                };
+                Map::from_rings(rings, &shown).map_err(bad_input)
+            }
+        }
+    }
+
+    /// The decomposition `choice` asks for (start and goal play no part).
+    pub(crate) fn decomposition(&self, choice: DecompositionArg) -> Result<Decomposition, Failure> {
+        let shown = self.path.display();
+        match (choice, &self.content) {
+            (
+                DecompositionArg::Auto | DecompositionArg::Mesh,
+                Content::Rings { cells: Some(d), .. },
+            ) => Ok(d.clone()),
+            (DecompositionArg::Mesh, _) => Err(bad_input(anyhow!(
+                "{shown}: --decomposition mesh needs a navigation mesh (.mesh); this {} map has no cells of its own",
+                format_name(self.format)
+            ))),
+            (DecompositionArg::Auto | DecompositionArg::Maklink, Content::Toml(map)) => {
+                decompose_maklink(map, &self.path)
+            }
+            (DecompositionArg::Maklink, Content::Rings { .. }) => Err(bad_input(
+                anyhow::Error::new(MaklinkError::NotRectangular)
+                    .context(format!("{shown}: cannot use --decomposition maklink")),
+            )),
+            (DecompositionArg::Auto | DecompositionArg::Cdt, _) => triangulate(self),
+        }
+    }
+
+    /// Whether start and goal are grid cells (a Moving AI `.map`: a query's point is
+    /// the cell's centre).
+    pub(crate) fn is_grid(&self) -> bool {
+        self.format == Format::Map
+    }
+}
+
+fn format_name(format: Format) -> &'static str {
+    match format {
+        Format::Toml => ".toml",
+        Format::Mesh => ".mesh",
+        Format::Map => ".map",
+        Format::Yaml => ".yaml",
+        Format::Geojson => ".geojson",
+    }
+}
+
+/// The centroid of the first cell's corners (inside it: cells are convex).
+fn first_cell_point(d: &Decomposition) -> Option<Point> {
+    let vs = d.cells.first()?.polygon.vertices();
+    let n = vs.len() as f64;
+    let (x, y) = vs.iter().fold((0.0, 0.0), |(x, y), p| (x + p.x, y + p.y));
+    Some(Point::new(x / n, y / n))
+}
+
+/// The MAKLINK decomposition. An invalid pinned link or a map MAKLINK cannot take is the
+/// input's fault; a vertex the rule cannot resolve is ours.
+fn decompose_maklink(map: &Map, path: &Path) -> Result<Decomposition, Failure> {
+    maklink(map).map_err(|e| {
+        let input_fault = matches!(e, MaklinkError::Pinned(_) | MaklinkError::NotRectangular);
+        let e = anyhow::Error::new(e).context(format!(
+            "{}: cannot decompose the free space",
+            path.display()
+        ));
+        if input_fault {
+            bad_input(e)
+        } else {
+            Failure::Internal(e)
+        }
+    })
+}
