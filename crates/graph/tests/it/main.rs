@@ -2,6 +2,7 @@
 
 mod cells;
 mod common;
+mod mesh_peer;
 mod paper;
 mod peer;
 mod random;
