@@ -248,17 +248,24 @@ fn foreign_map(format: Format, path: &Path, bytes: &[u8]) -> Result<Content, Fai
     )))
 }
 
-/// HOOK: a triangulation (`--decomposition cdt`) of a source's free space.
+/// A triangulation (`--decomposition cdt`) of a source's free space: the convex cells
+/// of its constrained Delaunay triangulation. A navigation mesh has only its own cells.
 fn triangulate(source: &Source) -> Result<Decomposition, Failure> {
-    Err(bad_input(anyhow!(
-        "{}: --decomposition cdt is not wired yet (the triangulation of a free space comes \
-         with issue 10); use --decomposition {}",
-        source.path.display(),
-        match source.content {
-            Content::Toml(_) => "maklink",
-            Content::Rings { .. } => "mesh on a .mesh file",
-        }
-    )))
+    let shown = source.path.display();
+    let space = match &source.content {
+        Content::Toml(map) => map.free_space(),
+        Content::Rings { .. } => None,
+    }
+    .ok_or_else(|| {
+        bad_input(anyhow!(
+            "{shown}: --decomposition cdt needs a free space with its components; this file gives cells: use --decomposition mesh"
+        ))
+    })?;
+    Decomposition::triangulate(&space).map_err(|e| {
+        Failure::Internal(
+            anyhow::Error::new(e).context(format!("{shown}: cannot triangulate the free space")),
+        )
+    })
 }
 
 // ---------------------------------------------------------------------------------------
@@ -339,6 +346,9 @@ impl Source {
                 "{shown}: --decomposition mesh needs a navigation mesh (.mesh); this {} map has no cells of its own",
                 format_name(self.format)
             ))),
+            (DecompositionArg::Auto, Content::Toml(map)) if !map.is_rectangular() => {
+                triangulate(self)
+            }
             (DecompositionArg::Auto | DecompositionArg::Maklink, Content::Toml(map)) => {
                 decompose_maklink(map, &self.path)
             }
