@@ -50,7 +50,7 @@ fn strictly_in_convex(ring: &[Point], p: Point) -> bool {
 
 /// Whether `p` is strictly inside the simple ring (either winding): crossing number,
 /// exact; `None` if `p` is on its boundary.
-fn inside(ring: &[Point], p: Point) -> Option<bool> {
+pub fn inside(ring: &[Point], p: Point) -> Option<bool> {
     let n = ring.len();
     let mut crossings = 0;
     for i in 0..n {

@@ -12,7 +12,7 @@ use proptest::prelude::*;
 use rcpso_geometry::{FreeSpace, Point, Polygon, convex_cells};
 
 use super::exact::{on_segment, orient, segments_meet};
-use super::invariants::{area, is_convex_ccw};
+use super::invariants::{area, inside, is_convex_ccw};
 
 fn p(x: f64, y: f64) -> Point {
     Point::new(x, y)
@@ -20,25 +20,6 @@ fn p(x: f64, y: f64) -> Point {
 
 fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Polygon {
     Polygon::new(vec![p(x0, y0), p(x1, y0), p(x1, y1), p(x0, y1)]).unwrap()
-}
-
-/// Crossing number, exact: `None` on the boundary.
-fn inside(ring: &[Point], q: Point) -> Option<bool> {
-    let n = ring.len();
-    let mut odd = false;
-    for i in 0..n {
-        let (a, b) = (ring[i], ring[(i + 1) % n]);
-        if on_segment(q, a, b) {
-            return None;
-        }
-        if (a.y > q.y) != (b.y > q.y) {
-            let o = orient(a, b, q);
-            if (b.y > a.y && o > 0) || (b.y < a.y && o < 0) {
-                odd = !odd;
-            }
-        }
-    }
-    Some(odd)
 }
 
 fn segment_distance(q: Point, a: Point, b: Point) -> f64 {
