@@ -29,6 +29,7 @@ pub mod movingai;
 pub mod region;
 pub mod ros;
 pub mod scen;
+pub mod space;
 
 pub use gis::{GeoJsonError, GeoMap, parse_geojson};
 pub use grid::{Grid, GridError};
@@ -37,6 +38,7 @@ pub use movingai::{GridMap, GridMapError, parse_map};
 pub use region::Region;
 pub use ros::{RosMap, RosMapError, RosMapYaml, image_path, parse_ros_map};
 pub use scen::{Query, ScenError, parse_scen};
+pub use space::{SpaceError, geo_free_space, grid_free_space};
 
 /// The geometry crate, whose [`Point`](rcpso_geometry::Point) and
 /// [`Polygon`](rcpso_geometry::Polygon) the outputs use.
