@@ -2,6 +2,7 @@
 
 mod cells;
 mod common;
+mod grid_peer;
 mod mesh_peer;
 mod paper;
 mod peer;
