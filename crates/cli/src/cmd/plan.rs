@@ -244,7 +244,8 @@ pub(crate) fn run(args: Args, given: &ArgMatches) -> Result<(), Failure> {
     let record = plan(&map, &d, &args.settings()).map_err(|e| match e {
         // Bad settings and unreachable goals are the input's fault.
         PlanningError::Plan(PlanError::Unreachable) => bad_input(anyhow::anyhow!(
-            "{}: no path: start and goal lie in different connected parts of the free space",
+            "{}: no collision-free path from start to goal: they lie in different connected \
+             parts of the free space",
             args.input.map.display()
         )),
         PlanningError::Plan(_) | PlanningError::Optimizer(_) | PlanningError::Map(_) => {

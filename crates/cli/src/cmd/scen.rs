@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use anyhow::{Context as _, anyhow};
-use rcpso_formats::{Query, parse_scen};
+use rcpso_formats::{Query, ScenError, parse_scen};
 use rcpso_plan::geometry::{Decomposition, Point};
 use rcpso_plan::graph::{PlanError, global_shortest_path};
 use serde::Serialize;
@@ -80,7 +80,7 @@ pub(crate) fn run(args: Args) -> Result<(), Failure> {
     let text = std::fs::read_to_string(&args.scen)
         .with_context(|| format!("cannot read scenario file {shown}"))
         .map_err(bad_input)?;
-    let mut queries = parse_scen(&text).map_err(|e| bad_input(anyhow!("{shown}: {e}")))?;
+    let mut queries = parse_scen(&text).map_err(|e| bad_input(scen_error(&shown, &e)))?;
     if let Some(n) = args.limit {
         queries.truncate(n);
     }
@@ -115,6 +115,20 @@ pub(crate) fn run(args: Args) -> Result<(), Failure> {
 
 /// One query: its global shortest path, timed. Start or goal outside the free space is
 /// the scenario's fault (exit 2, naming its line); no path between them is a `null`.
+/// A refusal of the scenario file as `FILE:LINE: what` (the parser's `line N: what`).
+fn scen_error(scen: &str, e: &ScenError) -> anyhow::Error {
+    let line = match e {
+        ScenError::Version { .. } => Some(1),
+        ScenError::FieldCount { line, .. } | ScenError::Field { line, .. } => Some(*line),
+        _ => None,
+    };
+    let text = e.to_string();
+    match line.and_then(|l| text.strip_prefix(&format!("line {l}: ")).map(|t| (l, t))) {
+        Some((l, what)) => anyhow!("{scen}:{l}: {what}"),
+        None => anyhow!("{scen}: {text}"),
+    }
+}
+
 /// `printed` is the query's line (for the precision of its length).
 fn run_query(
     d: &Decomposition,

@@ -1,6 +1,7 @@
 //! End-to-end tests of the `rcpso` binary (one test binary for the crate).
 
 mod limits;
+mod real;
 
 use std::path::PathBuf;
 use std::process::{Command, Output};
