@@ -215,33 +215,31 @@ fn scen_json_on_the_arena_has_the_issues_shape() {
     assert_eq!(v["queries"][6]["expected"].as_f64().unwrap(), rows[6][4]);
 }
 
+/// Runs `rcpso scen` on the L corridor with a scenario file of `text`: its path and the
+/// refusal (exit 2) on stderr.
+fn refused_scenario(name: &str, text: &str) -> (String, String) {
+    let scen = temp_map(name, text).to_string_lossy().into_owned();
+    let o = rcpso(&["scen", "maps/l-corridor.mesh", &scen]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    (scen, stderr(&o))
+}
+
 #[test]
 fn a_bad_scenario_line_exits_2_naming_file_and_line() {
-    let scen = temp_map(
+    let (scen, err) = refused_scenario(
         "bad.scen",
         "version 1\n0\tl\t4\t4\t0.5\t0.5\t3.5\t0.5\t3\n0\tl\t4\t4\t0.5\tx\t3.5\t0.5\t3\n",
     );
-    let scen = scen.to_str().unwrap();
-    let o = rcpso(&["scen", "maps/l-corridor.mesh", scen]);
-    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
-    let err = stderr(&o);
     assert!(
         err.contains(&format!("{scen}:3: ")) && err.contains("\"x\""),
         "{err}"
     );
     // A query outside the free space names its line too.
-    let outside = temp_map(
+    let (scen, err) = refused_scenario(
         "outside.scen",
         "version 1\n\n0\tl\t4\t4\t2\t2\t0.5\t0.5\t1\n",
     );
-    let outside = outside.to_str().unwrap();
-    let o = rcpso(&["scen", "maps/l-corridor.mesh", outside]);
-    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
-    assert!(
-        stderr(&o).contains(&format!("{outside}:3: start (2, 2)")),
-        "{}",
-        stderr(&o)
-    );
+    assert!(err.contains(&format!("{scen}:3: start (2, 2)")), "{err}");
 }
 
 #[test]
