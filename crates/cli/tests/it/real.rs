@@ -280,18 +280,19 @@ fn mesh_decomposition_choices_and_unwired_formats() {
         "{}",
         stdout(&o)
     );
+    // A plan on the L corridor, to be completed with a decomposition.
+    let on_mesh = [
+        "plan",
+        m,
+        "--start",
+        "0.5,0.5",
+        "--goal",
+        "3.5,0.5",
+        "--decomposition",
+    ];
     let refused = [
         (
-            vec![
-                "plan",
-                m,
-                "--start",
-                "0.5,0.5",
-                "--goal",
-                "3.5,0.5",
-                "--decomposition",
-                "maklink",
-            ],
+            [on_mesh.as_slice(), &["maklink"]].concat(),
             "MAKLINK needs rectangular bounds",
         ),
         (
@@ -299,16 +300,7 @@ fn mesh_decomposition_choices_and_unwired_formats() {
             "needs a navigation mesh",
         ),
         (
-            vec![
-                "plan",
-                m,
-                "--start",
-                "0.5,0.5",
-                "--goal",
-                "3.5,0.5",
-                "--decomposition",
-                "cdt",
-            ],
+            [on_mesh.as_slice(), &["cdt"]].concat(),
             "use --decomposition mesh",
         ),
         (vec!["check", "maps/warehouse.map"], "not wired yet"),
