@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context as _, anyhow};
 use clap::ValueEnum;
 use rcpso_plan::geometry::maklink::{MaklinkError, maklink};
-use rcpso_plan::geometry::map::{LoadedMap, MapOptions, RingMap};
+use rcpso_plan::geometry::map::{LoadedMap, MapOptions, RingMap, SpaceMap};
 use rcpso_plan::geometry::{Decomposition, Map, Point, Polygon};
 
 use crate::{Failure, bad_input};
@@ -78,6 +78,11 @@ pub(crate) struct MapInput {
     /// The map file's format, when its extension does not say.
     #[arg(long, value_enum)]
     format: Option<Format>,
+    /// The robot's radius, for .map, .yaml and .geojson maps (in map units: cells,
+    /// metres, the file's units): the free space keeps this far from every wall and
+    /// obstacle. A .toml file gives its own `robot_radius`; a .mesh's cells are final.
+    #[arg(long, value_name = "R")]
+    robot_radius: Option<f64>,
 }
 
 /// Start and goal from the command line.
@@ -132,6 +137,9 @@ pub(crate) struct FreeSpace {
     pub(crate) start: Option<Point>,
     /// The file's goal, if it has one.
     pub(crate) goal: Option<Point>,
+    /// The free space with its components, where the format gives one (what a
+    /// triangulation needs).
+    pub(crate) space: Option<rcpso_plan::geometry::FreeSpace>,
 }
 
 /// What a map file holds.
@@ -165,14 +173,37 @@ pub(crate) fn read(input: &MapInput) -> Result<Source, Failure> {
         Some(f) => f,
         None => Format::of(path)?,
     };
+    if let Some(r) = input.robot_radius
+        && !(r.is_finite() && r >= 0.0)
+    {
+        return Err(bad_input(anyhow!(
+            "--robot-radius {r}: must be a finite number ≥ 0"
+        )));
+    }
     let bytes = std::fs::read(path)
         .with_context(|| format!("cannot read map file {}", path.display()))
         .map_err(bad_input)?;
     let content = match format {
         Format::Toml => Content::Toml(toml_map(path, &bytes)?),
         Format::Mesh => mesh(path, &bytes)?,
-        Format::Map | Format::Yaml | Format::Geojson => foreign_map(format, path, &bytes)?,
+        Format::Map | Format::Yaml | Format::Geojson => {
+            foreign_map(format, path, &bytes, input.robot_radius.unwrap_or(0.0))?
+        }
     };
+    if let Some(r) = input.robot_radius
+        && matches!(format, Format::Toml | Format::Mesh)
+    {
+        return Err(bad_input(anyhow!(
+            "{}: --robot-radius {r} does not apply to {} maps ({})",
+            path.display(),
+            format_name(format),
+            if format == Format::Toml {
+                "the file gives its own robot_radius"
+            } else {
+                "a navigation mesh's cells are final"
+            }
+        )));
+    }
     Ok(Source {
         path: path.clone(),
         format,
@@ -219,6 +250,7 @@ fn mesh(path: &Path, bytes: &[u8]) -> Result<Content, Failure> {
         robot_radius: 0.0,
         start: None,
         goal: None,
+        space: None,
     };
     Ok(Content::Rings {
         free,
@@ -231,21 +263,74 @@ fn mesh(path: &Path, bytes: &[u8]) -> Result<Content, Failure> {
 // in; nothing else in the command line needs to change.
 // ---------------------------------------------------------------------------------------
 
-/// HOOK: a Moving AI `.map`, a ROS `.yaml` or a `.geojson` file as a free space (and its
-/// triangulation, if the conversion makes one). `bytes` is the file's content; a ROS map
-/// reads its image relative to `path`.
-fn foreign_map(format: Format, path: &Path, bytes: &[u8]) -> Result<Content, Failure> {
-    let _ = bytes;
-    let what = match format {
-        Format::Map => "Moving AI grid",
-        Format::Yaml => "ROS map_server",
-        _ => "GeoJSON",
+/// A Moving AI `.map`, a ROS `.yaml` (its image read relative to the YAML) or a
+/// `.geojson` file as a free space (rcpso-formats' `grid_free_space` and
+/// `geo_free_space`), shrunk by `robot_radius`; triangulated when planned.
+fn foreign_map(
+    format: Format,
+    path: &Path,
+    bytes: &[u8],
+    robot_radius: f64,
+) -> Result<Content, Failure> {
+    use rcpso_formats::{geo_free_space, grid_free_space};
+    let shown = path.display();
+    let text = utf8(path, bytes)?;
+    let fail = |e: &dyn std::fmt::Display| bad_input(anyhow!("{shown}: {e}"));
+    let outers = |regions: &[rcpso_formats::Region]| -> Vec<Polygon> {
+        regions.iter().map(|r| r.outer().clone()).collect()
     };
-    Err(bad_input(anyhow!(
-        "{}: {} maps are not wired yet (the free space of a {what} file comes with issue 10)",
-        path.display(),
-        format_name(format),
-    )))
+    let (space, given, start, goal) = match format {
+        Format::Map => {
+            let map = rcpso_formats::parse_map(text).map_err(|e| fail(&e))?;
+            let space = grid_free_space(
+                map.grid(),
+                |x, y| Point::new(x as f64, y as f64),
+                robot_radius,
+            )
+            .map_err(|e| fail(&e))?;
+            (space, outers(map.regions()), None, None)
+        }
+        Format::Yaml => {
+            let image = rcpso_formats::image_path(text).map_err(|e| fail(&e))?;
+            let image_file = path.parent().unwrap_or(Path::new(".")).join(&image);
+            let image_bytes = std::fs::read(&image_file)
+                .with_context(|| {
+                    format!(
+                        "{shown}: cannot read its image {} ({})",
+                        image,
+                        image_file.display()
+                    )
+                })
+                .map_err(bad_input)?;
+            let map = rcpso_formats::parse_ros_map(text, &image_bytes).map_err(|e| fail(&e))?;
+            let space = grid_free_space(map.grid(), |i, k| map.corner(i, k), robot_radius)
+                .map_err(|e| fail(&e))?;
+            (space, outers(map.regions()), None, None)
+        }
+        _ => {
+            let map = rcpso_formats::parse_geojson(text).map_err(|e| fail(&e))?;
+            let space = geo_free_space(&map, robot_radius).map_err(|e| fail(&e))?;
+            (space, outers(map.obstacles()), map.start(), map.goal())
+        }
+    };
+    let (mut boundary, mut holes) = (Vec::new(), Vec::new());
+    for c in space.components() {
+        boundary.push(c.outer().clone());
+        holes.extend(c.holes().iter().cloned());
+    }
+    Ok(Content::Rings {
+        free: FreeSpace {
+            name: path.file_stem().map(|s| s.to_string_lossy().into_owned()),
+            boundary,
+            holes,
+            given,
+            robot_radius,
+            start,
+            goal,
+            space: Some(space),
+        },
+        cells: None,
+    })
 }
 
 /// A triangulation (`--decomposition cdt`) of a source's free space: the convex cells
@@ -254,7 +339,7 @@ fn triangulate(source: &Source) -> Result<Decomposition, Failure> {
     let shown = source.path.display();
     let space = match &source.content {
         Content::Toml(map) => map.free_space(),
-        Content::Rings { .. } => None,
+        Content::Rings { free, .. } => free.space.clone(),
     }
     .ok_or_else(|| {
         bad_input(anyhow!(
@@ -291,9 +376,12 @@ impl Source {
                 let goal = ends.goal.or(free.goal);
                 let (start, goal) = match (start, goal) {
                     (Some(s), Some(g)) => (s, g),
-                    _ if !required && cells.is_some() => {
-                        let c = cells.as_ref().map(first_cell_point);
-                        let p = c.flatten().unwrap_or(Point::origin());
+                    _ if !required => {
+                        let p = match cells {
+                            Some(d) => first_cell_point(d),
+                            None => first_cell_point(&triangulate(self)?),
+                        }
+                        .unwrap_or(Point::origin());
                         eprintln!(
                             "rcpso: {shown} has no start or goal: using ({}, {}) for both (give --start X,Y --goal X,Y)",
                             p.x, p.y
@@ -329,7 +417,21 @@ impl Source {
                     holes: free.holes.clone(),
                     given: free.given.clone(),
                 };
-                Map::from_rings(rings, &shown).map_err(bad_input)
+                match &free.space {
+                    Some(space) => Map::from_space(
+                        SpaceMap {
+                            name: rings.name,
+                            start,
+                            goal,
+                            robot_radius: rings.robot_radius,
+                            space: space.clone(),
+                            given: rings.given,
+                        },
+                        &shown,
+                    ),
+                    None => Map::from_rings(rings, &shown),
+                }
+                .map_err(bad_input)
             }
         }
     }

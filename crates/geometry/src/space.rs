@@ -502,11 +502,74 @@ fn overlay_space(
     };
     let shapes =
         overlay::difference(&subject, &clip, &region).map_err(|_| FreeSpaceError::OutOfRange)?;
+    if r == 0.0 {
+        // The library snaps every vertex to its grid, so an input corner may come back
+        // a grid step off, into the obstacle; put input corners back exactly (only
+        // crossings of input edges stay on the grid), where that keeps the rings valid.
+        let inputs = subject.iter().chain(&clip).flatten().copied();
+        let restored = restore_corners(&shapes, inputs, 4.0 * overlay::grid_step(&region));
+        if let Ok(components) = assemble(&restored)
+            && !components.is_empty()
+            && let Ok(space) = FreeSpace::from_parts(components)
+        {
+            return Ok(space);
+        }
+    }
     let components = assemble(&shapes)?;
     if components.is_empty() {
         return Err(FreeSpaceError::NoFreeSpace);
     }
     FreeSpace::from_parts(components)
+}
+
+/// The library's contours with every vertex within `tolerance` (a few grid steps) of an
+/// input vertex moved onto it.
+///
+/// # Complexity
+/// O(n + m) expected for n input and m output vertices (a hash grid of cell
+/// `tolerance`).
+fn restore_corners(
+    shapes: &[Shape],
+    inputs: impl Iterator<Item = Point>,
+    tolerance: f64,
+) -> Vec<Shape> {
+    if tolerance.is_nan() || tolerance <= 0.0 {
+        return shapes.to_vec();
+    }
+    let cell = |p: Point| {
+        (
+            (p.x / tolerance).floor() as i64,
+            (p.y / tolerance).floor() as i64,
+        )
+    };
+    let mut grid: HashMap<(i64, i64), Vec<Point>> = HashMap::new();
+    for p in inputs {
+        grid.entry(cell(p)).or_default().push(p);
+    }
+    let nearest = |q: Point| -> Point {
+        let (cx, cy) = cell(q);
+        let mut best = (tolerance, q);
+        for dx in -1..=1 {
+            for dy in -1..=1 {
+                for &p in grid.get(&(cx + dx, cy + dy)).into_iter().flatten() {
+                    let d = nalgebra::distance(&p, &q);
+                    if d <= best.0 {
+                        best = (d, p);
+                    }
+                }
+            }
+        }
+        best.1
+    };
+    shapes
+        .iter()
+        .map(|shape| {
+            shape
+                .iter()
+                .map(|contour| contour.iter().map(|&q| nearest(q)).collect())
+                .collect()
+        })
+        .collect()
 }
 
 /// The loops of a contour that may visit a point more than once, each a ring

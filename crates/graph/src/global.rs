@@ -92,9 +92,7 @@ pub fn global_shortest_path(
 fn astar(nodes: &Nodes<'_, '_>, expander: &mut Expander) -> Result<Vec<Node>, PlanError> {
     let mesh = nodes.mesh;
     let goal = nodes.position(Node::Goal);
-    let convex: Vec<bool> = (0..mesh.vertices.len())
-        .map(|id| mesh.is_bend(id))
-        .collect();
+    let convex: Vec<bool> = (0..mesh.corners.len()).map(|id| mesh.is_bend(id)).collect();
     let mut g = vec![f64::INFINITY; nodes.len()];
     // Set when a node is pushed, so every node popped but the start has one.
     let mut parent: Vec<Option<Node>> = vec![None; nodes.len()];

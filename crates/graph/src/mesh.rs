@@ -22,13 +22,22 @@ pub(crate) struct Mesh<'a> {
     pub dec: &'a Decomposition,
     /// Per cell, per polygon edge `v_j -> v_{j+1}`: the link and cell across, if a link.
     pub across: Vec<Vec<Option<Across>>>,
-    /// Per cell, per polygon vertex: its flat ring-vertex id, if a vertex of a ring.
+    /// Per cell, per polygon vertex: its corner id, if a vertex of a ring.
     pub vertex_id: Vec<Vec<Option<usize>>>,
-    /// Per flat ring-vertex id: the cells having it as a polygon vertex.
+    /// Per corner id: the cells having it as a polygon vertex.
     pub vertex_cells: Vec<Vec<usize>>,
-    /// Per flat ring-vertex id: `(ring, vertex index)`, where rings are the obstacles
-    /// followed by the boundary rings (ring `obstacles.len() + r` is `boundary[r]`).
-    pub vertices: Vec<(usize, usize)>,
+    /// The corners of the free space: one per ring vertex, and at a pinch (a point where
+    /// rings touch, or a ring touches itself) one per free wedge there.
+    pub corners: Vec<Corner>,
+}
+
+/// A corner of the free space: a ring vertex and the two ring edges bounding one free
+/// wedge at it, ordered so that free space lies on the right of `prev -> at -> next`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Corner {
+    pub prev: Point,
+    pub at: Point,
+    pub next: Point,
 }
 
 impl<'a> Mesh<'a> {
@@ -54,15 +63,15 @@ impl<'a> Mesh<'a> {
                 cells: std::mem::take(&mut link_cells[l]),
             });
         }
-        let mut vertices = Vec::new();
-        let mut ids: HashMap<(u64, u64), usize> = HashMap::new();
-        for (o, poly) in dec.obstacles.iter().chain(&dec.boundary).enumerate() {
-            for (i, &v) in poly.vertices().iter().enumerate() {
-                ids.entry(point_key(v)).or_insert(vertices.len());
-                vertices.push((o, i));
-            }
-        }
-        let mut vertex_cells = vec![Vec::new(); vertices.len()];
+        let (corners, ids) = corners(dec);
+        let mut mesh = Mesh {
+            dec,
+            across: Vec::new(),
+            vertex_id: Vec::new(),
+            vertex_cells: Vec::new(),
+            corners,
+        };
+        let mut vertex_cells = vec![Vec::new(); mesh.corners.len()];
         let mut across = Vec::with_capacity(dec.cells.len());
         let mut vertex_id = Vec::with_capacity(dec.cells.len());
         for (c, cell) in dec.cells.iter().enumerate() {
@@ -88,7 +97,17 @@ impl<'a> Mesh<'a> {
             across.push(acr);
             let vid: Vec<Option<usize>> = vs
                 .iter()
-                .map(|&v| ids.get(&point_key(v)).copied())
+                .map(|&v| match ids.get(&point_key(v))?.as_slice() {
+                    [id] => Some(*id),
+                    // A pinch: the ring vertex whose free wedge holds the cell.
+                    several => {
+                        let inside = centroid(vs);
+                        several
+                            .iter()
+                            .copied()
+                            .find(|&id| mesh.wedge_holds(id, inside))
+                    }
+                })
                 .collect();
             for id in vid.iter().flatten() {
                 if !vertex_cells[*id].contains(&c) {
@@ -97,46 +116,44 @@ impl<'a> Mesh<'a> {
             }
             vertex_id.push(vid);
         }
-        Ok(Mesh {
-            dec,
-            across,
-            vertex_id,
-            vertex_cells,
-            vertices,
-        })
+        mesh.across = across;
+        mesh.vertex_id = vertex_id;
+        mesh.vertex_cells = vertex_cells;
+        Ok(mesh)
     }
 
-    /// The ring (obstacle or boundary ring) of flat vertex `id`, and whether it is a
-    /// boundary ring (free inside).
-    fn ring(&self, id: usize) -> (&[Point], usize, bool) {
-        let (o, i) = self.vertices[id];
-        let holes = self.dec.obstacles.len();
-        if o < holes {
-            (self.dec.obstacles[o].vertices(), i, false)
+    /// Whether `p` lies in the open free wedge at corner `id`: the side of
+    /// `previous -> vertex -> next` ([`Mesh::neighbours`]) that free space is on, the
+    /// right. Exact.
+    fn wedge_holds(&self, id: usize, p: Point) -> bool {
+        let (a, b) = self.neighbours(id);
+        let v = self.vertex(id);
+        let right_of_in = orient(a, v, p) == Orientation::Right;
+        let right_of_out = orient(v, b, p) == Orientation::Right;
+        if orient(a, v, b) == Orientation::Right {
+            // A free angle below 180°: right of both edges.
+            right_of_in && right_of_out
         } else {
-            (self.dec.boundary[o - holes].vertices(), i, true)
+            right_of_in || right_of_out
         }
     }
 
-    /// The position of flat ring vertex `id`.
+    /// The position of corner `id`.
     pub fn vertex(&self, id: usize) -> Point {
-        let (vs, i, _) = self.ring(id);
-        vs[i]
+        self.corners[id].at
     }
 
-    /// The neighbours of flat ring vertex `id` on its ring, ordered so that free space
-    /// lies on the right of `previous -> vertex -> next`: the obstacle's previous and
-    /// next vertex, a boundary ring's next and previous one.
+    /// The ring neighbours bounding corner `id`'s free wedge, ordered so that free
+    /// space lies on the right of `previous -> vertex -> next` (an obstacle's previous
+    /// and next vertex, a boundary ring's next and previous one).
     pub fn neighbours(&self, id: usize) -> (Point, Point) {
-        let (vs, i, outer) = self.ring(id);
-        let n = vs.len();
-        let (prev, next) = (vs[(i + n - 1) % n], vs[(i + 1) % n]);
-        if outer { (next, prev) } else { (prev, next) }
+        let c = self.corners[id];
+        (c.prev, c.next)
     }
 
-    /// Whether flat ring vertex `id` is a reflex vertex of the free space (a convex
-    /// corner of an obstacle, a reflex corner of a boundary ring): only those can be
-    /// bends of a shortest path.
+    /// Whether corner `id` is a reflex corner of the free space (a convex corner of an
+    /// obstacle, a reflex corner of a boundary ring): only those can be bends of a
+    /// shortest path.
     pub fn is_bend(&self, id: usize) -> bool {
         let (a, b) = self.neighbours(id);
         orient(a, self.vertex(id), b) == Orientation::Left
@@ -189,6 +206,82 @@ impl<'a> Mesh<'a> {
             .map(|(c, _)| c)
             .collect()
     }
+}
+
+/// The free space's corners, and per ring vertex position the ids of the corners there.
+///
+/// # Complexity
+/// O(v) for v ring vertices, plus O(k²) at a pinch of k rings.
+fn corners(dec: &Decomposition) -> (Vec<Corner>, HashMap<(u64, u64), Vec<usize>>) {
+    let holes = dec.obstacles.len();
+    let mut at: HashMap<(u64, u64), Vec<Corner>> = HashMap::new();
+    let mut order = Vec::new();
+    for (o, poly) in dec.obstacles.iter().chain(&dec.boundary).enumerate() {
+        let vs = poly.vertices();
+        let n = vs.len();
+        for i in 0..n {
+            let (a, b) = (vs[(i + n - 1) % n], vs[(i + 1) % n]);
+            let (prev, next) = if o < holes { (a, b) } else { (b, a) };
+            let key = point_key(vs[i]);
+            let list = at.entry(key).or_default();
+            if list.is_empty() {
+                order.push(key);
+            }
+            list.push(Corner {
+                prev,
+                at: vs[i],
+                next,
+            });
+        }
+    }
+    let mut corners = Vec::new();
+    let mut ids: HashMap<(u64, u64), Vec<usize>> = HashMap::new();
+    for key in order {
+        let here = &at[&key];
+        let wedges: Vec<Corner> = if here.len() == 1 {
+            here.clone()
+        } else {
+            // Blocked wedges run counter-clockwise from `next` to `prev` of each ring
+            // vertex; a free wedge runs from one's `prev` to the next one's `next`.
+            let angle = |c: &Corner, p: Point| (p.y - c.at.y).atan2(p.x - c.at.x);
+            here.iter()
+                .map(|c| {
+                    let start = angle(c, c.prev);
+                    let next = here
+                        .iter()
+                        .min_by(|x, y| {
+                            let turn = |d: &Corner| {
+                                let t = angle(d, d.next) - start;
+                                if t <= 0.0 {
+                                    t + std::f64::consts::TAU
+                                } else {
+                                    t
+                                }
+                            };
+                            turn(x).total_cmp(&turn(y))
+                        })
+                        .map_or(c.next, |d| d.next);
+                    Corner {
+                        prev: c.prev,
+                        at: c.at,
+                        next,
+                    }
+                })
+                .collect()
+        };
+        let first = corners.len();
+        corners.extend(wedges);
+        ids.insert(key, (first..corners.len()).collect());
+    }
+    (corners, ids)
+}
+
+/// The average of a convex polygon's vertices: inside it (for a cell that is not a
+/// sliver).
+fn centroid(vs: &[Point]) -> Point {
+    let n = vs.len() as f64;
+    let (x, y) = vs.iter().fold((0.0, 0.0), |(x, y), p| (x + p.x, y + p.y));
+    Point::new(x / n, y / n)
 }
 
 /// Checks that every link index a cell lists exists.

@@ -15,7 +15,7 @@ use crate::mesh::Mesh;
 /// ties in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub(crate) enum Node {
-    /// An obstacle vertex, by flat id (see [`Mesh::vertices`]).
+    /// An obstacle vertex, by flat id (see [`Mesh::corners`]).
     Vertex(usize),
     /// The start point.
     Start,
@@ -119,12 +119,12 @@ impl<'m, 'd> Nodes<'m, 'd> {
 
     /// How many nodes there are: the obstacle vertices, start and goal.
     pub(crate) fn len(&self) -> usize {
-        self.mesh.vertices.len() + 2
+        self.mesh.corners.len() + 2
     }
 
     /// A dense index of `node` below [`Nodes::len`]: the vertex id, then start, then goal.
     pub(crate) fn index(&self, node: Node) -> usize {
-        let n = self.mesh.vertices.len();
+        let n = self.mesh.corners.len();
         match node {
             Node::Vertex(id) => id,
             Node::Start => n,

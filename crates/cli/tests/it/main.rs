@@ -1,5 +1,6 @@
 //! End-to-end tests of the `rcpso` binary (one test binary for the crate).
 
+mod formats;
 mod limits;
 mod real;
 

@@ -268,7 +268,7 @@ fn the_l_corridor_example_reproduces_its_scenario() {
 }
 
 #[test]
-fn mesh_decomposition_choices_and_unwired_formats() {
+fn decomposition_choices_and_refusals() {
     let m = "maps/l-corridor.mesh";
     // check and maklink take a mesh without start and goal.
     let o = rcpso(&["check", m]);
@@ -303,9 +303,22 @@ fn mesh_decomposition_choices_and_unwired_formats() {
             [on_mesh.as_slice(), &["cdt"]].concat(),
             "use --decomposition mesh",
         ),
-        (vec!["check", "maps/warehouse.map"], "not wired yet"),
-        (vec!["check", "maps/room.yaml"], "not wired yet"),
-        (vec!["check", "maps/l-room.geojson"], "not wired yet"),
+        (
+            vec!["plan", "maps/warehouse.map", "--start", "1.5,1.5"],
+            "has no goal: give --goal X,Y",
+        ),
+        (
+            vec!["check", "maps/paper.toml", "--robot-radius", "1"],
+            "gives its own robot_radius",
+        ),
+        (
+            vec!["check", "maps/l-corridor.mesh", "--robot-radius", "1"],
+            "cells are final",
+        ),
+        (
+            vec!["check", "maps/l-room.geojson", "--robot-radius=-1"],
+            "must be a finite number",
+        ),
         (vec!["check", "maps/l-corridor.mesh.scen"], "give --format"),
         (
             vec!["check", "maps/paper.toml", "--format", "mesh"],

@@ -162,8 +162,20 @@ pub fn check(d: &Decomposition) -> Result<(), String> {
         if let Some(j) = (0..cells.len()).find(|&j| j != i && strictly_in_convex(cells[j], c)) {
             return Err(format!("cells {i} and {j} overlap at {c:?}"));
         }
-        if let Some(o) = obstacles.iter().position(|o| inside(o, c) != Some(false)) {
-            return Err(format!("cell {i} overlaps obstacle {o} at {c:?}"));
+        // Free: strictly inside an odd number of rings (the walls' rectangle or the
+        // outer rings, and the obstacles), on none; a component may lie in a hole.
+        let mut rings: Vec<Vec<Point>> = obstacles.clone();
+        rings.extend(d.boundary.iter().map(|r| r.vertices().to_vec()));
+        let mut count = usize::from(d.boundary.is_empty());
+        for (o, ring) in rings.iter().enumerate() {
+            match inside(ring, c) {
+                None => return Err(format!("cell {i}'s inner point {c:?} is on ring {o}")),
+                Some(true) => count += 1,
+                Some(false) => {}
+            }
+        }
+        if count % 2 == 0 {
+            return Err(format!("cell {i} is not in the free space at {c:?}"));
         }
     }
     // Links in free space.

@@ -81,28 +81,6 @@ pub fn enters(a: Point, b: Point, ring: &[Point], margin: f64) -> bool {
     })
 }
 
-/// Whether segment `a`–`b` passes outside the polygon `ring` further than `margin`
-/// from its boundary: [`enters`] with the outside for the inside.
-pub fn leaves(a: Point, b: Point, ring: &[Point], margin: f64) -> bool {
-    let mut cuts = vec![0.0, 1.0];
-    for (k, &c) in ring.iter().enumerate() {
-        let d = ring[(k + 1) % ring.len()];
-        let denominator = (b - a).perp(&(d - c));
-        if denominator != 0.0 {
-            let t = (c - a).perp(&(d - c)) / denominator;
-            let s = (c - a).perp(&(b - a)) / denominator;
-            if (0.0..=1.0).contains(&t) && (-1e-12..=1.0 + 1e-12).contains(&s) {
-                cuts.push(t);
-            }
-        }
-    }
-    cuts.sort_by(f64::total_cmp);
-    cuts.windows(2).any(|w| {
-        let m = a + (b - a) * ((w[0] + w[1]) / 2.0);
-        !strictly_inside(m, ring, 0.0) && !within(m, ring, margin)
-    })
-}
-
 /// Within `margin` of the ring's boundary.
 fn within(p: Point, ring: &[Point], margin: f64) -> bool {
     (0..ring.len()).any(|k| {
@@ -381,6 +359,29 @@ pub fn check_pipeline(text: &str) -> Result<Outcome, String> {
     Ok(Outcome::Planned(d.links.len()))
 }
 
+/// Samples per path segment on a general map.
+const GENERAL_SAMPLES: usize = 64;
+
+/// Whether `p` is within `margin` of a ring of a general map's free space, or strictly
+/// inside an odd number of them (outer rings and holes).
+fn free_within(map: &Map, p: Point, margin: f64) -> bool {
+    let rings = map
+        .boundary()
+        .iter()
+        .chain(map.obstacles().iter().map(|o| &o.polygon));
+    let mut inside = 0;
+    for ring in rings {
+        let vs = ring.vertices();
+        if within(p, vs, margin) {
+            return true;
+        }
+        if strictly_inside(p, vs, 0.0) {
+            inside += 1;
+        }
+    }
+    inside % 2 == 1
+}
+
 /// Whether start and goal lie in different components of a general map's free space.
 fn apart(map: &Map) -> bool {
     map.free_space()
@@ -401,21 +402,23 @@ fn check_record(map: &Map, r: &PlanRecord, tolerance: f64, margin: f64) -> Resul
             ));
         }
         for w in points.windows(2) {
+            if !map.is_rectangular() {
+                // A component may lie in another's hole: samples by ring parity.
+                for k in 0..=GENERAL_SAMPLES {
+                    let p = w[0] + (w[1] - w[0]) * (k as f64 / GENERAL_SAMPLES as f64);
+                    if !free_within(map, p, margin) {
+                        return Err(format!(
+                            "{name}: {} -> {} leaves the free space at {p}",
+                            w[0], w[1]
+                        ));
+                    }
+                }
+                continue;
+            }
             for (i, o) in map.obstacles().iter().enumerate() {
                 if enters(w[0], w[1], o.polygon.vertices(), margin) {
                     return Err(format!("{name}: {} -> {} enters obstacle {i}", w[0], w[1]));
                 }
-            }
-            if !map.boundary().is_empty()
-                && map
-                    .boundary()
-                    .iter()
-                    .all(|r| leaves(w[0], w[1], r.vertices(), margin))
-            {
-                return Err(format!(
-                    "{name}: {} -> {} leaves the free space",
-                    w[0], w[1]
-                ));
             }
         }
     }

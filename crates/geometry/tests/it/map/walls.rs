@@ -150,3 +150,34 @@ fn the_warehouse_plans_round_its_shelves() {
     let again = loaded.map.to_spec();
     assert!(again.boundary.is_some());
 }
+
+/// Guards what the command line's GeoJSON test found: a pillar touching the boundary
+/// went through the boolean library, whose grid moved its corner (4.4, 3.4) by 6e-9
+/// into the pillar, so a shortest path grazed the pillar's inside. Input corners now
+/// come back exactly.
+#[test]
+fn corners_of_obstacles_touching_the_boundary_keep_their_coordinates() {
+    let text = "start = [1, 9]\ngoal = [11, 2]\n\n[boundary]\n\
+        vertices = [[0, 0], [12, 0], [12, 4], [5, 4], [5, 10], [0, 10]]\n\n\
+        [[obstacle]]\nvertices = [[4.4, 3.4], [5, 3.4], [5, 4], [4.4, 4]]\n";
+    let map = load(text).unwrap().map;
+    let space = map.free_space().unwrap();
+    let vertices: Vec<Point> = space
+        .components()
+        .iter()
+        .flat_map(|c| c.rings().flat_map(|(_, r)| r.vertices().to_vec()))
+        .collect();
+    for corner in [
+        pt(4.4, 3.4),
+        pt(5.0, 3.4),
+        pt(4.4, 4.0),
+        pt(12.0, 4.0),
+        pt(0.0, 10.0),
+    ] {
+        assert!(
+            vertices.contains(&corner),
+            "{corner} not kept: {vertices:?}"
+        );
+    }
+    assert!((free_area(&map) - (12.0 * 4.0 + 5.0 * 6.0 - 0.36)).abs() < 1e-12);
+}
