@@ -208,11 +208,14 @@ impl<'a> Mesh<'a> {
     }
 }
 
+/// Per ring vertex position ([`point_key`]), the ids of the corners there.
+type CornersAt = HashMap<(u64, u64), Vec<usize>>;
+
 /// The free space's corners, and per ring vertex position the ids of the corners there.
 ///
 /// # Complexity
 /// O(v) for v ring vertices, plus O(k²) at a pinch of k rings.
-fn corners(dec: &Decomposition) -> (Vec<Corner>, HashMap<(u64, u64), Vec<usize>>) {
+fn corners(dec: &Decomposition) -> (Vec<Corner>, CornersAt) {
     let holes = dec.obstacles.len();
     let mut at: HashMap<(u64, u64), Vec<Corner>> = HashMap::new();
     let mut order = Vec::new();
@@ -235,7 +238,7 @@ fn corners(dec: &Decomposition) -> (Vec<Corner>, HashMap<(u64, u64), Vec<usize>>
         }
     }
     let mut corners = Vec::new();
-    let mut ids: HashMap<(u64, u64), Vec<usize>> = HashMap::new();
+    let mut ids: CornersAt = HashMap::new();
     for key in order {
         let here = &at[&key];
         let wedges: Vec<Corner> = if here.len() == 1 {
