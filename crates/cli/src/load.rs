@@ -83,6 +83,11 @@ pub(crate) struct MapInput {
     /// obstacle. A .toml file gives its own `robot_radius`; a .mesh's cells are final.
     #[arg(long, value_name = "R")]
     robot_radius: Option<f64>,
+    /// Simplify the free space of a .map, .yaml or .geojson map: drop boundary
+    /// vertices where that only blocks free space, moving walls towards the free side by
+    /// at most TOL (map units); never makes a blocked cell free.
+    #[arg(long, value_name = "TOL")]
+    simplify: Option<f64>,
 }
 
 /// Start and goal from the command line.
@@ -186,10 +191,23 @@ pub(crate) fn read(input: &MapInput) -> Result<Source, Failure> {
     let content = match format {
         Format::Toml => Content::Toml(toml_map(path, &bytes)?),
         Format::Mesh => mesh(path, &bytes)?,
-        Format::Map | Format::Yaml | Format::Geojson => {
-            foreign_map(format, path, &bytes, input.robot_radius.unwrap_or(0.0))?
-        }
+        Format::Map | Format::Yaml | Format::Geojson => foreign_map(
+            format,
+            path,
+            &bytes,
+            input.robot_radius.unwrap_or(0.0),
+            input.simplify,
+        )?,
     };
+    if let Some(t) = input.simplify
+        && matches!(format, Format::Toml | Format::Mesh)
+    {
+        return Err(bad_input(anyhow!(
+            "{}: --simplify {t} applies to traced and vector maps (.map, .yaml, .geojson), not to {} maps",
+            path.display(),
+            format_name(format)
+        )));
+    }
     if let Some(r) = input.robot_radius
         && matches!(format, Format::Toml | Format::Mesh)
     {
@@ -271,6 +289,7 @@ fn foreign_map(
     path: &Path,
     bytes: &[u8],
     robot_radius: f64,
+    simplify: Option<f64>,
 ) -> Result<Content, Failure> {
     use rcpso_formats::{geo_free_space, grid_free_space};
     let shown = path.display();
@@ -312,6 +331,10 @@ fn foreign_map(
             let space = geo_free_space(&map, robot_radius).map_err(|e| fail(&e))?;
             (space, outers(map.obstacles()), map.start(), map.goal())
         }
+    };
+    let space = match simplify {
+        Some(t) => space.simplified(t),
+        None => space,
     };
     let (mut boundary, mut holes) = (Vec::new(), Vec::new());
     for c in space.components() {

@@ -856,5 +856,7 @@ fn same_ring(a: &Polygon, b: &Polygon) -> bool {
     x == y
 }
 
+mod simplify;
+
 #[cfg(test)]
 mod tests;

@@ -47,6 +47,15 @@ pub(crate) fn run(args: Args) -> Result<(), Failure> {
         merged,
         vertices
     )?;
+    if !map.is_rectangular() {
+        let ring_vertices: usize = map.boundary().iter().map(|r| r.len()).sum();
+        writeln!(
+            out,
+            "  free space:   {} outer ring{} ({ring_vertices} vertices); obstacles are its holes",
+            map.boundary().len(),
+            if map.boundary().len() == 1 { "" } else { "s" },
+        )?;
+    }
     writeln!(out, "  pinned links: {}", map.pinned_links().len())?;
     emit(&out)
 }

@@ -95,7 +95,7 @@ fn room_pixel(image: &[u8], (x, y): (f64, f64)) -> Option<u8> {
 #[test]
 fn ros_maps_plan_through_free_pixels_only() {
     let image = std::fs::read(crate::workspace().join("maps/room.pgm")).unwrap();
-    for radius in ["0", "0.15"] {
+    for (radius, simplify) in [("0", "0"), ("0.15", "0"), ("0", "0.08"), ("0.1", "0.08")] {
         let v = json(&[
             "plan",
             "maps/room.yaml",
@@ -105,6 +105,8 @@ fn ros_maps_plan_through_free_pixels_only() {
             "1.6,0.2",
             "--robot-radius",
             radius,
+            "--simplify",
+            simplify,
             "--json",
         ]);
         let path = points(&v["result"]["points"]);

@@ -316,6 +316,10 @@ fn decomposition_choices_and_refusals() {
             "cells are final",
         ),
         (
+            vec!["check", "maps/paper.toml", "--simplify", "0.1"],
+            "--simplify 0.1 applies to traced and vector maps",
+        ),
+        (
             vec!["check", "maps/l-room.geojson", "--robot-radius=-1"],
             "must be a finite number",
         ),

@@ -331,3 +331,39 @@ fn paper_map_comes_out_bit_identical() {
     assert_eq!(s.components()[0].holes(), &obstacles[..]);
     check(&boundary, &obstacles, 0.0).unwrap();
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 128, ..ProptestConfig::default() })]
+
+    /// [`FreeSpace::simplified`] gives up free space only, within the tolerance of the
+    /// old boundary, and gives a valid free space (checked by `from_parts` again and by
+    /// sampled points with this module's own distances).
+    #[test]
+    fn simplification_only_blocks_near_the_boundary(
+        b in boundary(),
+        obstacles in prop::collection::vec(obstacle(), 0..16),
+        tolerance in prop_oneof![Just(0.0), 0.1f64..3.0],
+        seed in 0u64..1000,
+    ) {
+        let Ok(space) = FreeSpace::new(&b, &obstacles, 0.0) else { return Ok(()) };
+        let simple = space.simplified(tolerance);
+        prop_assert!(FreeSpace::from_parts(simple.components().to_vec()).is_ok());
+        prop_assert!(simple.area() <= space.area() * (1.0 + 1e-12));
+        let rings: Vec<Vec<Point>> = space
+            .components()
+            .iter()
+            .flat_map(|c| c.rings().map(|(_, r)| r.vertices().to_vec()))
+            .collect();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        use rand::{Rng, SeedableRng};
+        for _ in 0..300 {
+            let q = p(rng.random_range(0.0..100.0), rng.random_range(0.0..100.0));
+            if simple.contains(q) {
+                prop_assert!(space.contains(q), "{q:?} became free");
+            } else if space.contains(q) {
+                let d = rings.iter().map(|r| ring_distance(r, q)).fold(f64::INFINITY, f64::min);
+                prop_assert!(d <= tolerance * (1.0 + 1e-9) + 1e-9, "{q:?} blocked {d} from the boundary");
+            }
+        }
+    }
+}
