@@ -1,5 +1,6 @@
 //! The pipeline fuzzed by proptest (the stable-toolchain equivalent of the cargo-fuzz
-//! targets in `fuzz/`, with the same checks, [`super::invariants`]): the maps of `maps/`
+//! targets in `fuzz/`, with the same checks, [`super::invariants`]): the TOML maps of `maps/`
+//! (the warehouse and the L-shaped room among them: general free space)
 //! and generated maps, mutated — numbers nudged by 1e-9, scaled, negated, set to 0,
 //! 1e-300 or 1e300; lines and vertices deleted, duplicated or swapped — and the result
 //! run through loader, MAKLINK and every optimizer. `PROPTEST_CASES` raises the count.
@@ -16,6 +17,8 @@ fn base(index: usize) -> String {
         0 => include_str!("../../../../maps/paper.toml").to_string(),
         1 => include_str!("../../../../maps/concave.toml").to_string(),
         2 => include_str!("../../../../maps/merge.toml").to_string(),
+        3 => include_str!("../../../../maps/warehouse.toml").to_string(),
+        4 => include_str!("../../../../maps/l-room.toml").to_string(),
         _ => generate_toml(&GenerateOptions {
             obstacles: 2 + index % 7,
             seed: index as u64,
