@@ -13,6 +13,27 @@
 //!   of its larger side) minus the obstacles; the holes of an obstacle (a courtyard) are
 //!   filled, since they are free space enclosed by the obstacle; holes of the boundary
 //!   region are obstacles.
+//!
+//! ```
+//! use rcpso_formats::geometry::map::SpaceMap;
+//! use rcpso_formats::geometry::{Decomposition, Map, Point};
+//! use rcpso_formats::{grid_free_space, parse_map};
+//!
+//! // Two rooms joined by a door in a wall (Moving AI rows, top first).
+//! let text = "type octile\nheight 3\nwidth 5\nmap\n..@..\n.....\n..@..\n";
+//! let grid = parse_map(text).unwrap();
+//! let space = grid_free_space(grid.grid(), |x, y| Point::new(x as f64, y as f64), 0.0).unwrap();
+//! assert_eq!((space.components().len(), space.area()), (1, 13.0));
+//! let (start, goal) = (Point::new(0.5, 0.5), Point::new(4.5, 0.5));
+//! let map = Map::from_space(
+//!     SpaceMap { name: None, start, goal, robot_radius: 0.0, space: space.clone(), given: Vec::new() },
+//!     "two rooms",
+//! )
+//! .unwrap();
+//! let decomposition = Decomposition::triangulate(&space).unwrap();
+//! assert!(!map.is_rectangular() && decomposition.cells.len() >= 2);
+//! // rcpso_plan::plan(&map, &decomposition, &settings) plans on it.
+//! ```
 
 use rcpso_geometry::{Component, FreeSpace, FreeSpaceError, Point, Polygon};
 
