@@ -61,30 +61,88 @@ pub fn global_shortest_path(
     goal: Point,
 ) -> Result<GlobalPath, PlanError> {
     check_finite(start, goal)?;
-    let mesh = Mesh::new(decomposition)?;
-    let nodes = Nodes::new(&mesh, start, goal)?;
-    let mut expander = Expander::new(&mesh);
-    let path = astar(&nodes, &mut expander)?;
-    let points: Vec<Point> = path.iter().map(|&v| nodes.position(v)).collect();
-    let length = points
-        .windows(2)
-        .map(|w| nalgebra::distance(&w[0], &w[1]))
-        .sum();
-    let links = corridor_links(&nodes, &mut expander, &path)?;
-    let corridor = Corridor::new(
-        start,
-        goal,
-        links
-            .iter()
-            .map(|&l| (decomposition.links[l].from, decomposition.links[l].to))
-            .collect(),
-    );
-    Ok(GlobalPath {
-        length,
-        points,
-        links,
-        corridor,
-    })
+    Navigator::new(decomposition)?.shortest_path(start, goal)
+}
+
+/// Many shortest-path queries on one decomposition: the mesh (cell adjacency, corners,
+/// a point-location index) is built once, then each query runs
+/// [`global_shortest_path`]'s search on it.
+///
+/// ```
+/// use rcpso_graph::geometry::{Decomposition, Point, Polygon};
+/// use rcpso_graph::Navigator;
+///
+/// let square = |x: f64, y: f64| Polygon::new(vec![
+///     Point::new(x, y), Point::new(x + 1.0, y), Point::new(x + 1.0, y + 1.0), Point::new(x, y + 1.0),
+/// ]).unwrap();
+/// // An L-shaped room of three unit squares.
+/// let d = Decomposition::from_cells(vec![square(0.0, 0.0), square(1.0, 0.0), square(0.0, 1.0)]).unwrap();
+/// let navigator = Navigator::new(&d).unwrap();
+/// let (start, corner, goal) = (Point::new(1.8, 0.2), Point::new(1.0, 1.0), Point::new(0.5, 1.9));
+/// let path = navigator.shortest_path(start, goal).unwrap();
+/// assert_eq!(path.points, vec![start, corner, goal]); // round the inner corner
+/// // Touching the corner is allowed: in sight of each other across it.
+/// let straight = navigator.shortest_path(Point::new(1.5, 0.5), Point::new(0.5, 1.5)).unwrap();
+/// assert!((straight.length - 2f64.sqrt()).abs() < 1e-12);
+/// ```
+#[derive(Debug)]
+pub struct Navigator<'d> {
+    mesh: Mesh<'d>,
+}
+
+impl<'d> Navigator<'d> {
+    /// The mesh of `decomposition`, checked.
+    ///
+    /// # Errors
+    /// [`PlanError::InvalidDecomposition`] when the cells are not a consistent cell
+    /// complex.
+    ///
+    /// # Complexity
+    /// O(sum over cells of edges x links of the cell), linear in practice, plus
+    /// O(c log c) for the point-location index of c cells.
+    pub fn new(decomposition: &'d Decomposition) -> Result<Self, PlanError> {
+        Ok(Navigator {
+            mesh: Mesh::new(decomposition)?,
+        })
+    }
+
+    /// The shortest collision-free path from `start` to `goal`, with its corridor (see
+    /// [`global_shortest_path`]).
+    ///
+    /// # Errors
+    /// As [`global_shortest_path`].
+    ///
+    /// # Complexity
+    /// As [`global_shortest_path`] without building the mesh; O(n) for the search's
+    /// arrays over n corners.
+    pub fn shortest_path(&self, start: Point, goal: Point) -> Result<GlobalPath, PlanError> {
+        check_finite(start, goal)?;
+        let mesh = &self.mesh;
+        let decomposition = mesh.dec;
+        let nodes = Nodes::new(mesh, start, goal)?;
+        let mut expander = Expander::new(mesh);
+        let path = astar(&nodes, &mut expander)?;
+        let points: Vec<Point> = path.iter().map(|&v| nodes.position(v)).collect();
+        let length = points
+            .windows(2)
+            .map(|w| nalgebra::distance(&w[0], &w[1]))
+            .sum();
+        let links = corridor_links(&nodes, &mut expander, &path)?;
+        let corridor = Corridor::new(
+            start,
+            goal,
+            links
+                .iter()
+                .map(|&l| (decomposition.links[l].from, decomposition.links[l].to))
+                .collect(),
+        );
+        Ok(GlobalPath {
+            length,
+            points,
+            links,
+            corridor,
+        })
+    }
 }
 
 /// A* over the lazily expanded reduced visibility graph: the node sequence from start

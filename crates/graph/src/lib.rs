@@ -66,7 +66,7 @@ mod visibility;
 pub use corridor::Corridor;
 pub use error::{CorridorError, DecompositionError, PlanError};
 pub use exact::{CorridorOptimum, exact_corridor};
-pub use global::{GlobalPath, global_shortest_path};
+pub use global::{GlobalPath, Navigator, global_shortest_path};
 pub use network::{NetworkGraph, NetworkNode, NetworkPath, dijkstra_path, network_shortest_path};
 
 /// The geometry crate (`rcpso-geometry`), for building the maps and decompositions

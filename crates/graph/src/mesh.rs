@@ -4,6 +4,9 @@
 
 use std::collections::HashMap;
 
+use rstar::RTree;
+use rstar::primitives::{GeomWithData, Rectangle};
+
 use rcpso_geometry::predicates::{Orientation, on_segment, orient};
 use rcpso_geometry::{Decomposition, Point, point_key};
 
@@ -29,7 +32,12 @@ pub(crate) struct Mesh<'a> {
     /// The corners of the free space: one per ring vertex, and at a pinch (a point where
     /// rings touch, or a ring touches itself) one per free wedge there.
     pub corners: Vec<Corner>,
+    /// The cells' bounding boxes, for point location.
+    cell_boxes: RTree<CellBox>,
 }
+
+/// A cell's bounding box and its index.
+type CellBox = GeomWithData<Rectangle<[f64; 2]>, usize>;
 
 /// A corner of the free space: a ring vertex and the two ring edges bounding one free
 /// wedge at it, ordered so that free space lies on the right of `prev -> at -> next`.
@@ -64,12 +72,25 @@ impl<'a> Mesh<'a> {
             });
         }
         let (corners, ids) = corners(dec);
+        let boxes = dec
+            .cells
+            .iter()
+            .enumerate()
+            .map(|(c, cell)| {
+                let b = cell.polygon.bounds();
+                GeomWithData::new(
+                    Rectangle::from_corners([b.min.x, b.min.y], [b.max.x, b.max.y]),
+                    c,
+                )
+            })
+            .collect();
         let mut mesh = Mesh {
             dec,
             across: Vec::new(),
             vertex_id: Vec::new(),
             vertex_cells: Vec::new(),
             corners,
+            cell_boxes: RTree::bulk_load(boxes),
         };
         let mut vertex_cells = vec![Vec::new(); mesh.corners.len()];
         let mut across = Vec::with_capacity(dec.cells.len());
@@ -193,18 +214,20 @@ impl<'a> Mesh<'a> {
         None
     }
 
-    /// The cells whose closed polygon holds `p`.
+    /// The cells whose closed polygon holds `p`, in index order.
     ///
     /// # Complexity
-    /// O(total cell vertices).
+    /// O(log c + k) expected for c cells (an R-tree of their boxes) and k cells whose
+    /// box holds `p`.
     pub fn cells_containing(&self, p: Point) -> Vec<usize> {
-        self.dec
-            .cells
-            .iter()
-            .enumerate()
-            .filter(|(_, cell)| convex_contains(cell.polygon.vertices(), p))
-            .map(|(c, _)| c)
-            .collect()
+        let mut found: Vec<usize> = self
+            .cell_boxes
+            .locate_all_at_point(&[p.x, p.y])
+            .map(|b| b.data)
+            .filter(|&c| convex_contains(self.dec.cells[c].polygon.vertices(), p))
+            .collect();
+        found.sort_unstable();
+        found
     }
 }
 

@@ -6,8 +6,8 @@ use std::time::Instant;
 
 use anyhow::{Context as _, anyhow};
 use rcpso_formats::{Query, ScenError, parse_scen};
-use rcpso_plan::geometry::{Decomposition, Point};
-use rcpso_plan::graph::{PlanError, global_shortest_path};
+use rcpso_plan::geometry::Point;
+use rcpso_plan::graph::{Navigator, PlanError};
 use serde::Serialize;
 
 use crate::load::{self, DecompositionOpt, MapInput};
@@ -87,6 +87,9 @@ pub(crate) fn run(args: Args) -> Result<(), Failure> {
     let clock = Instant::now();
     let source = load::read(&args.input)?;
     let d = source.decomposition(args.decomposition.decomposition)?;
+    let navigator = Navigator::new(&d).map_err(|e| {
+        Failure::Internal(anyhow::Error::new(e).context(format!("{}", args.input.map.display())))
+    })?;
     let preprocess_ms = clock.elapsed().as_secs_f64() * 1e3;
     // On a grid map a query names cells: the robot stands at their centres.
     let offset = if source.is_grid() { 0.5 } else { 0.0 };
@@ -95,7 +98,7 @@ pub(crate) fn run(args: Args) -> Result<(), Failure> {
         .iter()
         .map(|q| {
             let printed = lines.get(q.line.wrapping_sub(1)).copied().unwrap_or("");
-            run_query(&d, q, offset, &shown, printed)
+            run_query(&navigator, q, offset, &shown, printed)
         })
         .collect::<Result<Vec<_>, _>>()?;
     let doc = ScenJson {
@@ -131,7 +134,7 @@ fn scen_error(scen: &str, e: &ScenError) -> anyhow::Error {
 
 /// `printed` is the query's line (for the precision of its length).
 fn run_query(
-    d: &Decomposition,
+    navigator: &Navigator<'_>,
     q: &Query,
     offset: f64,
     scen: &str,
@@ -140,7 +143,7 @@ fn run_query(
     let start = Point::new(q.start[0] + offset, q.start[1] + offset);
     let goal = Point::new(q.goal[0] + offset, q.goal[1] + offset);
     let clock = Instant::now();
-    let result = global_shortest_path(d, start, goal);
+    let result = navigator.shortest_path(start, goal);
     let us = clock.elapsed().as_secs_f64() * 1e6;
     let length = match result {
         Ok(path) => Some(path.length),
