@@ -53,7 +53,7 @@ pub(crate) struct FreeSpace<'a> {
 
 /// The sine of the smallest angle a generated link may make with an edge or link at its
 /// vertex end.
-const MIN_SINE: f64 = 1e-9;
+pub(super) const MIN_SINE: f64 = 1e-9;
 
 impl<'a> FreeSpace<'a> {
     pub(crate) fn new(bounds: Bounds, obstacles: &'a [Polygon]) -> Self {
@@ -587,14 +587,14 @@ impl<'a> FreeSpace<'a> {
 }
 
 /// The distance from `p` to the segment `ab`.
-fn distance_to_segment(p: Point, a: Point, b: Point) -> f64 {
+pub(super) fn distance_to_segment(p: Point, a: Point, b: Point) -> f64 {
     let ab = b - a;
     let t = ((p - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0);
     nalgebra::distance(&p, &(a + ab * t))
 }
 
 /// For touching segments: whether they only share an end, without overlapping.
-fn shares_end_only(a: Point, b: Point, c: Point, d: Point) -> bool {
+pub(super) fn shares_end_only(a: Point, b: Point, c: Point, d: Point) -> bool {
     let (shared, p, q) = if a == c {
         (a, b, d)
     } else if a == d {

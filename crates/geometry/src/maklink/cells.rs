@@ -20,7 +20,7 @@ struct HalfEdge {
     link: Option<usize>,
 }
 
-struct Subdivision {
+pub(super) struct Subdivision {
     points: Vec<Point>,
     by_position: HashMap<(u64, u64), usize>,
     /// Outgoing half-edges of each node, counter-clockwise by direction.
@@ -28,6 +28,15 @@ struct Subdivision {
 }
 
 impl Subdivision {
+    /// An empty subdivision.
+    pub(super) fn new() -> Self {
+        Subdivision {
+            points: Vec::new(),
+            by_position: HashMap::new(),
+            out: Vec::new(),
+        }
+    }
+
     fn node(&mut self, p: Point) -> usize {
         *self.by_position.entry(point_key(p)).or_insert_with(|| {
             self.points.push(p);
@@ -38,7 +47,7 @@ impl Subdivision {
 
     /// Adds the edge `a -b` with free space on the left of `a -> b` (and, if
     /// `both_sides_free`, on the left of `b -> a` too).
-    fn edge(&mut self, a: Point, b: Point, both_sides_free: bool, link: Option<usize>) {
+    pub(super) fn edge(&mut self, a: Point, b: Point, both_sides_free: bool, link: Option<usize>) {
         let (na, nb) = (self.node(a), self.node(b));
         self.out[na].push(HalfEdge {
             head: nb,
@@ -52,7 +61,7 @@ impl Subdivision {
         });
     }
 
-    fn sort_fans(&mut self) {
+    pub(super) fn sort_fans(&mut self) {
         for (v, fan) in self.out.iter_mut().enumerate() {
             let c = self.points[v];
             let points = &self.points;
@@ -61,7 +70,7 @@ impl Subdivision {
     }
 
     /// Traces every face to the left of free half-edges.
-    fn faces(&self) -> Result<Vec<Cell>, PolygonError> {
+    pub(super) fn faces(&self) -> Result<Vec<Cell>, PolygonError> {
         let mut seen: Vec<Vec<bool>> = self.out.iter().map(|f| vec![false; f.len()]).collect();
         let mut cells = Vec::new();
         for start in 0..self.out.len() {
@@ -129,11 +138,7 @@ pub(crate) fn trace_cells(
     obstacles: &[Polygon],
     links: &[Link],
 ) -> Result<Vec<Cell>, PolygonError> {
-    let mut sub = Subdivision {
-        points: Vec::new(),
-        by_position: HashMap::new(),
-        out: Vec::new(),
-    };
+    let mut sub = Subdivision::new();
     for poly in obstacles {
         // Counter-clockwise: the obstacle is on the left of `a -> b`, free space on the
         // left of `b -> a`.

@@ -39,10 +39,14 @@
 mod build;
 mod cells;
 mod fan;
+mod general;
 mod index;
 
+pub use self::general::maklink_space;
+use crate::decomposition::CellsError;
 pub use crate::decomposition::{Cell, Decomposition, Link, LinkEnd, LinkKind, Wall};
 use crate::polygon::PolygonError;
+use crate::space::RingId;
 use crate::{Bounds, Map, PinnedLink, Polygon};
 
 /// What is wrong with a pinned link.
@@ -113,6 +117,32 @@ pub enum MaklinkError {
         /// What is wrong with its ring.
         problem: PolygonError,
     },
+    /// [`maklink_space`]: candidates ran out while a corner of the free space still had
+    /// a free angle above 180° (a bug, as [`MaklinkError::Unresolved`]).
+    #[error(
+        "component {component}, {ring}, vertex {}: no free link can split its free angle above 180°",
+        vertex.map_or_else(|| "inserted at a contact".to_string(), |v| v.to_string())
+    )]
+    UnresolvedCorner {
+        /// The component.
+        component: usize,
+        /// The ring.
+        ring: RingId,
+        /// The vertex's index in the ring (`None` for a point where another ring
+        /// touches the ring's edge).
+        vertex: Option<usize>,
+    },
+    /// [`maklink_space`]: the traced cells do not make a decomposition (a bug).
+    #[error("the free cells do not make a decomposition: {0}")]
+    Cells(#[from] CellsError),
+    /// [`maklink_space`]: a link is not an edge two cells share, or two cells share
+    /// an edge that is no link (a bug).
+    #[error("link {link} is not an edge between two cells")]
+    LinkNotShared {
+        /// The link (or, for a shared edge that is no link, the edge's index among the
+        /// shared edges).
+        link: usize,
+    },
 }
 
 /// Checks pinned links against the obstacles: each end is an obstacle vertex (exactly) or
@@ -136,14 +166,21 @@ pub fn validate_pinned_links(
 /// # Errors
 /// [`MaklinkError::Pinned`] if a pinned link is invalid (a [`Map`] from the map loader
 /// has had its pinned links checked already); [`MaklinkError::NotRectangular`] for a
-/// map from [`Map::from_rings`].
+/// map that is not rectangular and has no free space of its own, or has pinned links.
+///
+/// A map that is not rectangular ([`Map::is_rectangular`]) is decomposed by
+/// [`maklink_space`] on its free space; a rectangular one by the rectangular
+/// construction of this module, as before (the paper's 25 links).
 ///
 /// # Complexity
 /// About O(n log n) for n obstacle vertices on maps where each vertex finds a valid
 /// link among its nearest neighbours; O(n²) segment tests in the worst case.
 pub fn maklink(map: &Map) -> Result<Decomposition, MaklinkError> {
     if !map.is_rectangular() {
-        return Err(MaklinkError::NotRectangular);
+        return match map.free_space() {
+            Some(space) if map.pinned_links().is_empty() => maklink_space(&space),
+            _ => Err(MaklinkError::NotRectangular),
+        };
     }
     let obstacles: Vec<Polygon> = map.obstacles().iter().map(|o| o.polygon.clone()).collect();
     decompose(&map.bounds(), &obstacles, map.pinned_links())
