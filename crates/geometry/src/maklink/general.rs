@@ -11,7 +11,7 @@
 //! only at its own ends, never crosses or overlaps an accepted link, and is accepted,
 //! shortest first, only if it splits a free sector above 180° at one of its vertex
 //! ends. Ties in length go by corner indices (holes of every component first, then the
-//! outer rings, each in ring order), feet after vertices, then by edge index.
+//! outer rings, each in ring order), feet after vertices, then by [`foot_rank`].
 //!
 //! Convex corners of outer rings (free angle below 180°: a rectangle's corners) are not
 //! vertex candidates in the first passes: they play the part of the bounds' corners in
@@ -20,11 +20,9 @@
 //! vertex and every link end on an outer-ring edge, for the corners still unresolved)
 //! the construction always completes. On a rectangular map without pinned links this is
 //! the rectangular construction step for step: the same candidates in the same order,
-//! the same sliver and clearance tests, the same passes; the only difference is the
-//! order of two feet of one vertex at exactly the same distance (the rectangular rule
-//! tries the walls left, right, bottom, top; this one the outer ring's edges in ring
-//! order: bottom, right, top, left), which changes the result only where both feet are
-//! valid and the first one tried resolves the vertex.
+//! the same sliver and clearance tests, the same passes, the same order of ties (two
+//! feet of one vertex at the same distance: left, right, bottom, top), so the same
+//! links.
 //!
 //! # Pinches and contacts
 //! Rings may touch at points ([`FreeSpace`] allows it). A ring vertex lying inside
@@ -246,6 +244,14 @@ fn split_contacts(rings: &mut [Ring]) {
         ring.points = points;
         ring.original = original;
     }
+}
+
+/// The order of a vertex's feet at the same distance: nearer horizontal first, then
+/// towards negative coordinates (on axis-parallel walls: left, right, bottom, top, as
+/// the rectangular construction tries them), then by edge index.
+fn foot_rank(p: Point, foot: Point) -> usize {
+    let d = foot - p;
+    2 * usize::from(d.y.abs() > d.x.abs()) + usize::from(d.x + d.y > 0.0)
 }
 
 /// Compares the counter-clockwise angles, in [0°, 360°), from `v -> start` to `v -> a`
@@ -624,7 +630,7 @@ impl Space {
             for (e, foot) in self.feet(p) {
                 heap.push(Reverse(Candidate {
                     length: nalgebra::distance(&p, &foot),
-                    key: (1, g, e),
+                    key: (1, g, foot_rank(p, foot) * self.edges.len() + e),
                     kind: Kind::Foot(g, e, foot),
                 }));
             }
@@ -820,102 +826,4 @@ pub fn maklink_space(space: &FreeSpace) -> Result<Decomposition, MaklinkError> {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::Component;
-
-    fn p(x: f64, y: f64) -> Point {
-        Point::new(x, y)
-    }
-
-    fn poly(vs: &[(f64, f64)]) -> Polygon {
-        Polygon::new(vs.iter().map(|&(x, y)| p(x, y)).collect()).unwrap()
-    }
-
-    fn space(outer: Polygon, holes: Vec<Polygon>) -> FreeSpace {
-        FreeSpace::from_parts(vec![Component::new(outer, holes)]).unwrap()
-    }
-
-    #[test]
-    fn l_room_gets_one_perpendicular_link_from_its_reflex_corner() {
-        let room = poly(&[
-            (0.0, 0.0),
-            (2.0, 0.0),
-            (2.0, 1.0),
-            (1.0, 1.0),
-            (1.0, 2.0),
-            (0.0, 2.0),
-        ]);
-        let d = maklink_space(&space(room, Vec::new())).unwrap();
-        assert_eq!(d.links.len(), 1, "{:?}", d.links);
-        let l = d.links[0];
-        // Both feet are 1 away; the bottom edge comes first in ring order.
-        assert_eq!(
-            (l.from, l.to, l.kind),
-            (p(1.0, 1.0), p(1.0, 0.0), LinkKind::Wall)
-        );
-        assert_eq!(d.cells.len(), 2);
-        let areas: f64 = d.cells.iter().map(|c| c.polygon.area()).sum();
-        assert_eq!(areas, 3.0);
-        assert!(d.cells.iter().all(|c| c.links == vec![0]));
-    }
-
-    #[test]
-    fn a_square_hole_in_a_square_room_is_linked_at_every_corner() {
-        let room = poly(&[(0.0, 0.0), (10.0, 0.0), (10.0, 10.0), (0.0, 10.0)]);
-        let hole = poly(&[(4.0, 4.0), (6.0, 4.0), (6.0, 6.0), (4.0, 6.0)]);
-        let d = maklink_space(&space(room, vec![hole])).unwrap();
-        // Each corner needs one link (270° free); the shortest splitting ones are
-        // perpendiculars of length 4, one per corner.
-        assert_eq!(d.links.len(), 4, "{:?}", d.links);
-        assert!(
-            d.links
-                .iter()
-                .all(|l| l.length() == 4.0 && l.kind == LinkKind::Wall)
-        );
-        assert_eq!(d.cells.len(), 4);
-        assert!(d.cells.iter().all(|c| c.polygon.is_convex()));
-    }
-
-    #[test]
-    fn two_holes_touching_at_a_corner_are_a_pinch_handled_per_wedge() {
-        let room = poly(&[(0.0, 0.0), (10.0, 0.0), (10.0, 10.0), (0.0, 10.0)]);
-        let a = poly(&[(3.0, 3.0), (5.0, 3.0), (5.0, 5.0), (3.0, 5.0)]);
-        let b = poly(&[(5.0, 5.0), (7.0, 5.0), (7.0, 7.0), (5.0, 7.0)]);
-        let d = maklink_space(&space(room, vec![a, b])).unwrap();
-        assert!(d.cells.iter().all(|c| c.polygon.is_convex()));
-        let area: f64 = d.cells.iter().map(|c| c.polygon.area()).sum();
-        assert_eq!(area, 100.0 - 8.0);
-        // The pinch's two free wedges are 90° each: no link needed there, and none
-        // may start at it into a hole.
-        assert!(
-            d.links
-                .iter()
-                .all(|l| l.from != p(5.0, 5.0) && l.to != p(5.0, 5.0))
-        );
-    }
-
-    #[test]
-    fn a_vertex_on_another_rings_edge_splits_it() {
-        // A triangle hole whose apex touches the middle of a square hole's edge.
-        let room = poly(&[(0.0, 0.0), (10.0, 0.0), (10.0, 10.0), (0.0, 10.0)]);
-        let square = poly(&[(4.0, 6.0), (6.0, 6.0), (6.0, 8.0), (4.0, 8.0)]);
-        let tri = poly(&[(3.0, 2.0), (7.0, 2.0), (5.0, 6.0)]);
-        let d = maklink_space(&space(room, vec![square, tri])).unwrap();
-        assert!(d.cells.iter().all(|c| c.polygon.is_convex()));
-        let area: f64 = d.cells.iter().map(|c| c.polygon.area()).sum();
-        assert_eq!(area, 100.0 - 4.0 - 8.0);
-    }
-
-    #[test]
-    fn ccw_from_orders_directions_round_the_full_turn() {
-        let o = p(0.0, 0.0);
-        let east = p(1.0, 0.0);
-        assert_eq!(ccw_from(o, east, p(0.0, 1.0), p(-1.0, 0.0)), Ordering::Less);
-        assert_eq!(
-            ccw_from(o, east, p(0.0, -1.0), p(-1.0, 0.0)),
-            Ordering::Greater
-        );
-        assert_eq!(ccw_from(o, east, p(2.0, 0.0), p(0.0, -1.0)), Ordering::Less);
-    }
-}
+mod tests;

@@ -7,7 +7,8 @@
 //!   obstacles' (within 1e-9 relative), and a point inside each cell lies in that cell
 //!   only and in no obstacle;
 //! - every link lies in free space (inside the bounds, meeting obstacle boundaries only
-//!   at its own vertex ends, leaving them on their free side) and meets no other link
+//!   at its own vertex ends, leaving them on their free side; likewise for the outer
+//!   rings where they are rings of their own) and meets no other link
 //!   but at a shared end;
 //! - every link lies on the boundary of exactly two cells.
 
@@ -209,6 +210,37 @@ pub fn check(d: &Decomposition) -> Result<(), String> {
                 // Meeting an edge only at its own end.
                 if !meet_at_most_at_one_shared_end(p, q, v, w) {
                     return Err(format!("link {i} meets obstacle {o}'s edge {k}"));
+                }
+            }
+        }
+    }
+    // Links meet outer rings only at their own ends, leaving into one of the rings
+    // there (outer rings of components that touch at a point share it).
+    for (i, l) in d.links.iter().enumerate() {
+        let (p, q) = (l.from, l.to);
+        for (end, other) in [(p, q), (q, p)] {
+            let mut at_ring = false;
+            let mut inwards = false;
+            for ring in &d.boundary {
+                let ring = ring.vertices();
+                let n = ring.len();
+                for k in (0..n).filter(|&k| ring[k] == end) {
+                    let (u, v, w) = (ring[(k + n - 1) % n], ring[k], ring[(k + 1) % n]);
+                    at_ring = true;
+                    // Reversed, the ring's inside is the outside it checks.
+                    inwards |= leaves_outward(w, v, u, other);
+                }
+            }
+            if at_ring && !inwards {
+                return Err(format!("link {i} leaves the outer rings at {end:?}"));
+            }
+        }
+        for (r, ring) in d.boundary.iter().enumerate() {
+            let ring = ring.vertices();
+            let n = ring.len();
+            for k in 0..n {
+                if !meet_at_most_at_one_shared_end(p, q, ring[k], ring[(k + 1) % n]) {
+                    return Err(format!("link {i} meets outer ring {r}'s edge {k}"));
                 }
             }
         }

@@ -1,6 +1,7 @@
 //! Integration tests of rcpso-geometry (one test binary for the crate).
 mod degenerate;
 mod exact;
+mod general;
 mod invariants;
 mod maklink;
 mod map;

@@ -392,6 +392,23 @@ mod properties {
             assert_links_free_and_disjoint(&d);
             assert_no_reflex_free_angle(&d);
         }
+
+        /// Integer coordinates make ties in length common: the general construction
+        /// on the same free space still gives the same links.
+        #[test]
+        fn general_maklink_gives_the_same_links_on_random_maps((bounds, obstacles) in random_map()) {
+            use rcpso_geometry::{Component, FreeSpace};
+            let d = decompose(&bounds, &obstacles, &[]).unwrap();
+            let walls = Polygon::new(bounds.corners().to_vec()).unwrap();
+            let space = FreeSpace::from_parts(vec![Component::new(walls, obstacles)]).unwrap();
+            let g = rcpso_geometry::maklink::maklink_space(&space).unwrap();
+            let key = |d: &Decomposition| {
+                let mut v: Vec<_> = d.links.iter().map(|l| unordered(l.from, l.to)).collect();
+                v.sort();
+                v
+            };
+            prop_assert_eq!(key(&d), key(&g));
+        }
     }
 }
 

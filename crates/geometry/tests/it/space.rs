@@ -18,7 +18,7 @@ fn p(x: f64, y: f64) -> Point {
     Point::new(x, y)
 }
 
-fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Polygon {
+pub(super) fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Polygon {
     Polygon::new(vec![p(x0, y0), p(x1, y0), p(x1, y1), p(x0, y1)]).unwrap()
 }
 
@@ -191,7 +191,7 @@ fn check(boundary: &Polygon, obstacles: &[Polygon], r: f64) -> Result<(), String
 
 /// A star-shaped boundary around (50, 50): vertices at increasing angles, random
 /// radii.
-fn boundary() -> impl Strategy<Value = Polygon> {
+pub(super) fn boundary() -> impl Strategy<Value = Polygon> {
     prop::collection::vec((0.2f64..0.8, 20.0f64..48.0), 3..12).prop_map(|v| {
         let n = v.len() as f64;
         let pts = v
@@ -207,7 +207,7 @@ fn boundary() -> impl Strategy<Value = Polygon> {
 }
 
 /// Rectangles and right triangles on integer coordinates.
-fn obstacle() -> impl Strategy<Value = Polygon> {
+pub(super) fn obstacle() -> impl Strategy<Value = Polygon> {
     (0i32..100, 0i32..100, 1i32..30, 1i32..30, 0u8..3).prop_map(|(x, y, w, h, kind)| {
         let (x0, y0, x1, y1) = (x as f64, y as f64, (x + w) as f64, (y + h) as f64);
         match kind {
@@ -218,7 +218,7 @@ fn obstacle() -> impl Strategy<Value = Polygon> {
 }
 
 /// Concave pentagons at any angle on float coordinates (crossings at arbitrary points).
-fn fobstacle() -> impl Strategy<Value = Polygon> {
+pub(super) fn fobstacle() -> impl Strategy<Value = Polygon> {
     (
         0f64..100.0,
         0f64..100.0,
