@@ -13,7 +13,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context as _, anyhow};
 use clap::ValueEnum;
-use rcpso_plan::geometry::maklink::{MaklinkError, maklink};
+use rcpso_plan::geometry::maklink::{MaklinkError, maklink, maklink_space};
 use rcpso_plan::geometry::map::{LoadedMap, MapOptions, RingMap, SpaceMap};
 use rcpso_plan::geometry::{Decomposition, Map, Point, Polygon};
 
@@ -454,10 +454,18 @@ impl Source {
             (DecompositionArg::Auto | DecompositionArg::Maklink, Content::Toml(map)) => {
                 decompose_maklink(map, &self.path)
             }
-            (DecompositionArg::Maklink, Content::Rings { .. }) => Err(bad_input(
-                anyhow::Error::new(MaklinkError::NotRectangular)
-                    .context(format!("{shown}: cannot use --decomposition maklink")),
-            )),
+            (DecompositionArg::Maklink, Content::Rings { free, .. }) => match &free.space {
+                Some(space) => maklink_space(space).map_err(|e| {
+                    Failure::Internal(
+                        anyhow::Error::new(e)
+                            .context(format!("{shown}: cannot decompose the free space")),
+                    )
+                }),
+                None => Err(bad_input(
+                    anyhow::Error::new(MaklinkError::NotRectangular)
+                        .context(format!("{shown}: cannot use --decomposition maklink")),
+                )),
+            },
             (DecompositionArg::Auto | DecompositionArg::Cdt, _) => triangulate(self),
         }
     }

@@ -90,10 +90,11 @@ pub struct PinnedLinkError {
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 #[non_exhaustive]
 pub enum MaklinkError {
-    /// The map's free space is bounded by rings of its own ([`Map::from_rings`]),
-    /// not by the walls of rectangular bounds: MAKLINK here needs the latter.
+    /// The map is not rectangular and has no free space given by rings (cells only),
+    /// or has pinned links on a general free space: neither the rectangular
+    /// construction nor [`maklink_space`] applies.
     #[error(
-        "MAKLINK needs rectangular bounds with obstacles clear of the walls; this map's free space has a boundary of its own: decompose it from cells (a triangulation)"
+        "MAKLINK needs rectangular bounds with obstacles clear of the walls, or a free space given by its rings (without pinned links); this map has neither: use its own cells or a triangulation"
     )]
     NotRectangular,
     /// A pinned link is invalid.

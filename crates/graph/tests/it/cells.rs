@@ -103,3 +103,78 @@ fn triangulated_free_space_gives_maklinks_global_lengths() {
         assert!(through.length >= b.length - 1e-9 * b.length);
     }
 }
+
+/// MAKLINK on a general free space ([`rcpso_geometry::maklink::maklink_space`]) and the
+/// triangulation are different cells over the same free space: the global shortest
+/// path is the same on both, on rooms with walls of any shape, shelves against the
+/// walls (with and without a robot radius), a pinch and random points.
+#[test]
+fn general_maklink_gives_the_triangulations_global_lengths() {
+    use rcpso_geometry::maklink::maklink_space;
+    use rcpso_geometry::{FreeSpace, Point};
+    let rect = |x0: f64, y0: f64, x1: f64, y1: f64| {
+        Polygon::new(vec![pt(x0, y0), pt(x1, y0), pt(x1, y1), pt(x0, y1)]).unwrap()
+    };
+    let l_room = Polygon::new(vec![
+        pt(0.0, 0.0),
+        pt(10.0, 0.0),
+        pt(10.0, 4.0),
+        pt(4.0, 4.0),
+        pt(4.0, 10.0),
+        pt(0.0, 10.0),
+    ])
+    .unwrap();
+    let shelves = vec![
+        rect(5.0, 0.0, 7.0, 8.0),
+        rect(15.0, 0.0, 17.0, 8.0),
+        rect(10.0, 12.0, 12.0, 20.0),
+        rect(25.0, 12.0, 27.0, 20.0),
+        rect(30.0, 9.0, 36.0, 11.0),
+        rect(36.0, 11.0, 38.0, 13.0),
+    ];
+    let spaces = [
+        FreeSpace::new(&l_room, &[rect(5.0, 1.0, 6.0, 2.0)], 0.0).unwrap(),
+        FreeSpace::new(&rect(0.0, 0.0, 40.0, 20.0), &shelves, 0.0).unwrap(),
+        FreeSpace::new(&rect(0.0, 0.0, 40.0, 20.0), &shelves, 0.5).unwrap(),
+    ];
+    let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+    let mut next = || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut compared = 0;
+    for (i, space) in spaces.iter().enumerate() {
+        let mak = maklink_space(space).unwrap();
+        let tri = Decomposition::triangulate(space).unwrap();
+        let b = space.bounds();
+        let mut sample = || loop {
+            let p = Point::new(
+                b.min.x + next() * (b.max.x - b.min.x),
+                b.min.y + next() * (b.max.y - b.min.y),
+            );
+            if space.contains(p) {
+                return p;
+            }
+        };
+        for _ in 0..40 {
+            let (s, g) = (sample(), sample());
+            let a = global_shortest_path(&mak, s, g);
+            let t = global_shortest_path(&tri, s, g);
+            match (a, t) {
+                (Ok(a), Ok(t)) => {
+                    assert!(
+                        (a.length - t.length).abs() <= 1e-9 * t.length.max(1.0),
+                        "space {i}, {s:?} -> {g:?}: maklink {} vs triangulation {}",
+                        a.length,
+                        t.length
+                    );
+                    compared += 1;
+                }
+                (a, t) => assert_eq!(a.is_ok(), t.is_ok(), "space {i}, {s:?} -> {g:?}"),
+            }
+        }
+    }
+    assert!(compared > 100, "{compared}");
+}
