@@ -537,7 +537,7 @@ impl<'a> FreeSpace<'a> {
     /// free).
     fn push_next<'t>(
         &self,
-        heap: &mut BinaryHeap<Reverse<Candidate>>,
+        heap: &mut BinaryHeap<Reverse<Candidate<Kind>>>,
         g: usize,
         stream: &mut impl Iterator<Item = &'t GeomWithData<[f64; 2], usize>>,
     ) {
@@ -631,15 +631,16 @@ enum Kind {
     WallPoint(usize, Wall, Point, usize),
 }
 
-/// A candidate link in the global queue, ordered by length, then by a deterministic key.
+/// A candidate link in the global queue, ordered by length, then by a deterministic
+/// key; `K` says what it joins (here [`Kind`]; [`super::general`] has its own).
 #[derive(Clone, Copy, Debug)]
-struct Candidate {
-    length: f64,
-    key: (u8, usize, usize),
-    kind: Kind,
+pub(super) struct Candidate<K> {
+    pub(super) length: f64,
+    pub(super) key: (u8, usize, usize),
+    pub(super) kind: K,
 }
 
-impl Candidate {
+impl Candidate<Kind> {
     fn new(length: f64, kind: Kind) -> Self {
         let key = match kind {
             Kind::Pair(g, h) => (0, g.min(h), g.max(h)),
@@ -650,18 +651,18 @@ impl Candidate {
     }
 }
 
-impl PartialEq for Candidate {
+impl<K> PartialEq for Candidate<K> {
     fn eq(&self, other: &Self) -> bool {
         self.cmp(other) == Ordering::Equal
     }
 }
-impl Eq for Candidate {}
-impl PartialOrd for Candidate {
+impl<K> Eq for Candidate<K> {}
+impl<K> PartialOrd for Candidate<K> {
     fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
         Some(self.cmp(other))
     }
 }
-impl Ord for Candidate {
+impl<K> Ord for Candidate<K> {
     fn cmp(&self, other: &Self) -> Ordering {
         self.length
             .total_cmp(&other.length)

@@ -107,32 +107,8 @@ enum Kind {
     WallPoint(usize, End),
 }
 
-/// A candidate in the global queue: by length, then by a deterministic key.
-#[derive(Clone, Copy, Debug)]
-struct Candidate {
-    length: f64,
-    key: (u8, usize, usize),
-    kind: Kind,
-}
-
-impl PartialEq for Candidate {
-    fn eq(&self, other: &Self) -> bool {
-        self.cmp(other) == Ordering::Equal
-    }
-}
-impl Eq for Candidate {}
-impl PartialOrd for Candidate {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
-}
-impl Ord for Candidate {
-    fn cmp(&self, other: &Self) -> Ordering {
-        self.length
-            .total_cmp(&other.length)
-            .then(self.key.cmp(&other.key))
-    }
-}
+/// A candidate in the global queue (ordered as [`super::build`]'s).
+type Candidate = super::build::Candidate<Kind>;
 
 /// The free space while links are added.
 struct Space {

@@ -12,7 +12,7 @@ use rcpso_geometry::maklink::{decompose, maklink, maklink_space};
 use rcpso_geometry::{Decomposition, FreeSpace, LinkKind, Map, MapOptions, Point, Polygon};
 
 use super::invariants::check;
-use super::space::{boundary, fobstacle, obstacle, rect};
+use super::space::{boundary, fobstacle, obstacle, rect, warehouse_shelves};
 
 /// The links as a sorted list of unordered segments (exact coordinates).
 fn segments(d: &Decomposition) -> Vec<[(u64, u64); 2]> {
@@ -192,15 +192,9 @@ fn l_room_and_warehouse_maps_decompose_soundly() {
 #[test]
 fn warehouse_shelves_on_the_walls_with_and_without_radius() {
     let room = rect(0.0, 0.0, 40.0, 20.0);
-    let shelves = vec![
-        rect(5.0, 0.0, 7.0, 8.0),
-        rect(15.0, 0.0, 17.0, 8.0),
-        rect(10.0, 12.0, 12.0, 20.0),
-        rect(25.0, 12.0, 27.0, 20.0),
-        rect(30.0, 9.0, 36.0, 11.0),
-        // Touching the free-standing row at a corner: a pinch.
-        rect(36.0, 11.0, 38.0, 13.0),
-    ];
+    let mut shelves = warehouse_shelves();
+    // Touching the free-standing row at a corner: a pinch.
+    shelves.push(rect(36.0, 11.0, 38.0, 13.0));
     for r in [0.0, 0.5] {
         let space = FreeSpace::new(&room, &shelves, r).unwrap();
         sound(&space).unwrap_or_else(|e| panic!("radius {r}: {e}"));

@@ -255,18 +255,22 @@ proptest! {
     }
 }
 
-#[test]
-fn warehouse_with_shelves_on_the_walls() {
-    let room = rect(0.0, 0.0, 40.0, 20.0);
-    // Shelves standing on the bottom wall, hanging from the top one, and a free-standing
-    // row in the middle.
-    let shelves = vec![
+/// In the room [0, 40] × [0, 20]: shelves standing on the bottom wall, hanging from
+/// the top one, and a free-standing row in the middle.
+pub(super) fn warehouse_shelves() -> Vec<Polygon> {
+    vec![
         rect(5.0, 0.0, 7.0, 8.0),
         rect(15.0, 0.0, 17.0, 8.0),
         rect(10.0, 12.0, 12.0, 20.0),
         rect(25.0, 12.0, 27.0, 20.0),
         rect(30.0, 9.0, 36.0, 11.0),
-    ];
+    ]
+}
+
+#[test]
+fn warehouse_with_shelves_on_the_walls() {
+    let room = rect(0.0, 0.0, 40.0, 20.0);
+    let shelves = warehouse_shelves();
     for r in [0.0, 0.5] {
         let s = FreeSpace::new(&room, &shelves, r).unwrap();
         assert_eq!(s.components().len(), 1, "radius {r}");
