@@ -119,7 +119,12 @@ fn bench_queries(c: &mut Criterion) {
             .expect("polyanya reads the mesh");
         let peer_points: Vec<(Vec2, Vec2)> = points
             .iter()
-            .map(|(s, g)| (Vec2::new(s.x as f32, s.y as f32), Vec2::new(g.x as f32, g.y as f32)))
+            .map(|(s, g)| {
+                (
+                    Vec2::new(s.x as f32, s.y as f32),
+                    Vec2::new(g.x as f32, g.y as f32),
+                )
+            })
             .collect();
         group.bench_function("polyanya", |b| {
             b.iter(|| {

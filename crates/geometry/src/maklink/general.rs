@@ -11,7 +11,7 @@
 //! only at its own ends, never crosses or overlaps an accepted link, and is accepted,
 //! shortest first, only if it splits a free sector above 180° at one of its vertex
 //! ends. Ties in length go by corner indices (holes of every component first, then the
-//! outer rings, each in ring order), feet after vertices, then by [`foot_rank`].
+//! outer rings, each in ring order), feet after vertices, then by `foot_rank`.
 //!
 //! Convex corners of outer rings (free angle below 180°: a rectangle's corners) are not
 //! vertex candidates in the first passes: they play the part of the bounds' corners in

@@ -39,7 +39,7 @@
 mod build;
 mod cells;
 mod fan;
-mod general;
+pub mod general;
 mod index;
 
 pub use self::general::maklink_space;
