@@ -3,9 +3,10 @@
 //! meshes and the same scenario queries: `shared/data/real/arena.mesh` with
 //! `arena.map.scen`, and, where the `polyanya` crate's sources are found (through
 //! `cargo metadata`), its `aurora.mesh` (34,707 vertices) with `aurora.scen` and its
-//! version-3 `scene_mp_2p_01.mesh` with its scenario. Each sample runs every query once;
-//! criterion's time divided by the query count is the mean per query. Preprocessing
-//! (parsing, cells, the mesh) is timed separately.
+//! version-3 `scene_mp_2p_01.mesh` with its scenario. Each sample runs the same queries
+//! once (at most [`QUERIES`], spread evenly over the file, so every bucket of distances
+//! is in); criterion's time divided by their count is the mean per query.
+//! Preprocessing (parsing, cells, the mesh) is timed separately.
 #![allow(missing_docs, clippy::expect_used, clippy::print_stderr)]
 
 use std::path::{Path, PathBuf};
@@ -16,6 +17,10 @@ use glam::Vec2;
 use rcpso_formats::{parse_mesh, parse_scen};
 use rcpso_geometry::{Decomposition, Point, Polygon};
 use rcpso_graph::Navigator;
+
+/// The most queries a sample runs per mesh: on aurora a pass over all 2,991 takes
+/// minutes today (see the README's "Speed").
+const QUERIES: usize = 200;
 
 /// A mesh file and its scenario file.
 struct Case {
@@ -74,8 +79,10 @@ fn bench_queries(c: &mut Criterion) {
         let text = std::str::from_utf8(&bytes).expect("a text mesh");
         let queries = parse_scen(&std::fs::read_to_string(&case.scen).expect("the scenario reads"))
             .expect("the scenario parses");
+        let step = queries.len().div_ceil(QUERIES).max(1);
         let points: Vec<(Point, Point)> = queries
             .iter()
+            .step_by(step)
             .map(|q| {
                 (
                     Point::new(q.start[0], q.start[1]),
