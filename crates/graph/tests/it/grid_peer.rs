@@ -7,33 +7,16 @@
 //!
 //! Skipped, with a note on stderr, where `shared/data/real` is not beside the clone.
 #![allow(clippy::print_stderr)]
-
-use std::path::PathBuf;
-
 use glam::Vec2;
 use rcpso_formats::{grid_free_space, parse_map, parse_scen};
 use rcpso_geometry::{Decomposition, Point};
 use rcpso_graph::global_shortest_path;
 
-fn real_dir() -> Option<PathBuf> {
-    let manifest = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let found = std::env::var_os("RCPSO_REAL_DATA")
-        .map(PathBuf::from)
-        .into_iter()
-        .chain([
-            manifest.join("../../../shared/data/real"),
-            manifest.join("../../../../shared/data/real"),
-        ])
-        .find(|d| d.join("arena.map").is_file());
-    if found.is_none() {
-        eprintln!("skipped: no shared/data/real beside the clone");
-    }
-    found
-}
-
 #[test]
 fn arena_grid_matches_polyanya_on_the_arena_mesh() {
-    let Some(dir) = real_dir() else { return };
+    let Some(dir) = crate::mesh_peer::real_dir() else {
+        return;
+    };
     let read = |name: &str| std::fs::read_to_string(dir.join(name)).unwrap();
     let grid = parse_map(&read("arena.map")).unwrap();
     let space = grid_free_space(grid.grid(), |x, y| Point::new(x as f64, y as f64), 0.0).unwrap();

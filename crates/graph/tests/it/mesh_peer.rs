@@ -41,7 +41,7 @@ const SAMPLES: usize = 64;
 
 /// `shared/data/real`, beside the clone (CI and `/work/main`) or a worktree's parent;
 /// `$RCPSO_REAL_DATA` first. `None` (and a note) when absent.
-fn real_dir() -> Option<PathBuf> {
+pub(crate) fn real_dir() -> Option<PathBuf> {
     let manifest = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let candidates = std::env::var_os("RCPSO_REAL_DATA")
         .map(PathBuf::from)
