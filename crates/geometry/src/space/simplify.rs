@@ -80,8 +80,20 @@ impl Rings {
             Orientation::Left => self.free_inside[ring],
             Orientation::Right => !self.free_inside[ring],
         };
-        if !blocks || distance_to_segment(v, a, b) > tolerance || a == b {
+        if !blocks || a == b {
             return false;
+        }
+        // Every vertex the new edge replaces (the dead ones between a and b, in the
+        // ring's original order, and v) within half the tolerance of it: the chain they
+        // made and the edge are then within that of each other both ways, and whatever
+        // the cut blocks lies within the tolerance of the old boundary.
+        let n = vs.len();
+        let mut k = (ia + 1) % n;
+        while k != ib {
+            if distance_to_segment(vs[k], a, b) > tolerance / 2.0 {
+                return false;
+            }
+            k = (k + 1) % n;
         }
         // Nothing else may lie in the closed triangle (a, v, b), and no edge may cross
         // the new edge a -> b.
@@ -163,8 +175,10 @@ fn in_closed_triangle(a: Point, v: Point, b: Point, x: Point, turn: Orientation)
 
 impl FreeSpace {
     /// The free space with vertices dropped where that only blocks free space and
-    /// moves the boundary by at most `tolerance` (the distance from a dropped vertex to
-    /// the edge that replaces it): obstacles only grow, outer rings only shrink, and
+    /// moves the boundary by at most `tolerance` (every vertex dropped lies within half
+    /// of it from the edge that replaces it and the vertices that edge replaced before,
+    /// so every point blocked lies within `tolerance` of the old boundary): obstacles
+    /// only grow, outer rings only shrink, and
     /// every ring stays simple and apart from the others. Rings keep at least 3
     /// vertices. A tolerance of 0 drops collinear vertices only.
     ///
@@ -240,16 +254,17 @@ mod tests {
 
     #[test]
     fn stairs_become_a_diagonal_through_their_inner_corners() {
-        let s = stairs().simplified(0.75);
+        // The outer corners are √2/2 from the diagonal: within half of 1.5.
+        let s = stairs().simplified(1.5);
         let outer = s.components()[0].outer();
-        // Only free space was given up, at most 0.75 from the old boundary.
+        // Only free space was given up, at most 1.5 from the old boundary.
         assert!(s.area() < stairs().area());
         for p in outer.vertices() {
             assert!(stairs().contains(*p), "{p:?}");
         }
         assert!(outer.len() < 10, "{:?}", outer.vertices());
-        // A tolerance below the corners' distance keeps them.
-        assert_eq!(stairs().simplified(0.5).components()[0].outer().len(), 10);
+        // A tolerance below twice the corners' distance keeps them.
+        assert_eq!(stairs().simplified(1.0).components()[0].outer().len(), 10);
     }
 
     #[test]
@@ -271,7 +286,8 @@ mod tests {
         )])
         .unwrap();
         let without = FreeSpace::from_parts(vec![Component::new(outer, vec![hole])]).unwrap();
-        let cut = without.simplified(2.0);
+        // The reflex corner is √2 from the edge that would replace it.
+        let cut = without.simplified(3.0);
         assert_eq!(
             cut.components()[0].holes()[0].len(),
             5,
@@ -283,7 +299,7 @@ mod tests {
             "the room's corners stay"
         );
         // The small square lies in the triangle the cut would block: kept.
-        let kept = with.simplified(2.0);
+        let kept = with.simplified(3.0);
         assert_eq!(kept.components()[0].holes()[0].len(), 6);
     }
 }
