@@ -1,8 +1,11 @@
 //! Maps: start, goal, bounds, robot radius, obstacles and pinned links.
 //!
-//! A [`Map`] is always valid: obstacles are simple counter-clockwise polygons, grown by
-//! the robot radius, pairwise disjoint (overlapping ones merged) and strictly inside the
-//! bounds; start and goal lie in free space; pinned links are valid free links.
+//! A [`Map`] is always valid. A rectangular one (MAKLINK's): obstacles are simple
+//! counter-clockwise polygons, grown by the robot radius, pairwise disjoint (overlapping
+//! ones merged) and strictly inside the bounds (the walls moved in by the radius); start
+//! and goal lie in free space; pinned links are valid free links. A general one (a
+//! `[boundary]`, obstacles on the walls, [`Map::from_rings`], [`Map::from_space`]): its
+//! free space's outer rings and holes, start and goal strictly inside it.
 //!
 //! # The file format
 //! ```toml
@@ -35,9 +38,12 @@
 //!    refuse fewer than 3 distinct non-collinear vertices and a self-intersecting
 //!    boundary (an R-tree of edge boxes and exact predicates: near-linear time); refuse
 //!    a vertex on or outside the walls.
-//! 4. Grow every obstacle by `robot_radius` ([`crate::grow`]); refuse a grown obstacle
-//!    that reaches a wall: **touching a wall is refused too**, because the free space
-//!    must stay connected around every obstacle for the MAKLINK construction.
+//! 4. Move the walls in by `robot_radius` (the robot's centre keeps its radius from
+//!    them; [`Map::bounds`] are then the moved walls). Grow every obstacle by
+//!    `robot_radius` ([`crate::grow`]). An obstacle (as given or grown) on or across
+//!    the walls, or a `[boundary]`, makes the free space general: the boundary (or
+//!    the walls) shrunk by the radius minus the grown obstacles ([`FreeSpace`]), with a
+//!    note; the steps below are then the free space's.
 //! 5. Merge obstacles that overlap or touch (candidates from an R-tree of bounding
 //!    boxes, decided by exact segment tests); only the groups that meet go through the
 //!    polygon boolean library (`i_overlay`), so other obstacles keep their input

@@ -264,6 +264,26 @@ pub enum MapErrorKind {
     /// The free space could not be computed.
     #[error("free space: {0}")]
     FreeSpace(crate::FreeSpaceError),
+    /// The robot radius leaves no room between the walls.
+    #[error("robot_radius {radius} leaves no room between the walls of the bounds [{}, {}] x [{}, {}]", .min.x, .max.x, .min.y, .max.y)]
+    RadiusFillsBounds {
+        /// The radius.
+        radius: f64,
+        /// The bounds' lower corner.
+        min: Point,
+        /// The bounds' upper corner.
+        max: Point,
+    },
+    /// Start or goal is closer to a wall than the robot radius.
+    #[error("{point} {} is closer than the robot radius {radius} to a wall", xy(.at))]
+    PointNearWall {
+        /// Which one.
+        point: Endpoint,
+        /// Where it is.
+        at: Point,
+        /// The robot radius.
+        radius: f64,
+    },
     /// A map given by its rings has no outer ring.
     #[error("the free space is empty (no outer ring)")]
     NoFreeSpace,

@@ -168,6 +168,27 @@ pub(crate) fn validate(
     if r < 0.0 {
         return Err(cx.err(lines.radius, MapErrorKind::NegativeRadius { radius: r }));
     }
+    // The robot's centre keeps its radius from the walls: they move in by it (a map
+    // with a [boundary] shrinks it in the free space's construction instead).
+    let b = if r > 0.0 && spec.boundary.is_none() {
+        let walls = Bounds {
+            min: Point::new(b.min.x + r, b.min.y + r),
+            max: Point::new(b.max.x - r, b.max.y - r),
+        };
+        if !(walls.min.x < walls.max.x && walls.min.y < walls.max.y) {
+            return Err(cx.err(
+                lines.radius,
+                MapErrorKind::RadiusFillsBounds {
+                    radius: r,
+                    min: b.min,
+                    max: b.max,
+                },
+            ));
+        }
+        walls
+    } else {
+        b
+    };
 
     // Obstacles one by one: clean-up, shape, bounds. An obstacle on or across the
     // walls (first found: `wall_contact`) makes the free space general.
@@ -402,7 +423,21 @@ fn endpoint(
         };
     }
     if !map.bounds.contains(at) {
-        return Err(cx.err(line, MapErrorKind::PointOutside { point: which, at }));
+        let r = map.robot_radius;
+        let walls = Bounds {
+            min: Point::new(map.bounds.min.x - r, map.bounds.min.y - r),
+            max: Point::new(map.bounds.max.x + r, map.bounds.max.y + r),
+        };
+        let kind = if r > 0.0 && walls.contains(at) {
+            MapErrorKind::PointNearWall {
+                point: which,
+                at,
+                radius: r,
+            }
+        } else {
+            MapErrorKind::PointOutside { point: which, at }
+        };
+        return Err(cx.err(line, kind));
     }
     for (obstacle, holes) in map.obstacles.iter().zip(&map.holes) {
         let pb = obstacle.polygon.bounds();

@@ -342,8 +342,9 @@ mod properties {
                 .collect();
             let spec = MapSpec {
                 name: None,
-                start: pt(1.0, 1.0),
-                goal: pt(99.0, 99.0),
+                // Farther from the walls than any radius drawn (the walls move in by it).
+                start: pt(2.5, 2.5),
+                goal: pt(97.5, 97.5),
                 robot_radius: radius,
                 bounds: Bounds { min: pt(0.0, 0.0), max: pt(100.0, 100.0) },
                 boundary: None,

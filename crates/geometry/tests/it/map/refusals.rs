@@ -311,9 +311,14 @@ fn refuses_start_or_goal_in_or_on_obstacle() {
 
 /// A robot of radius 1.5 and the square [12, 15] × [8, 12] as obstacle 0; `start` on
 /// line 2.
+/// With the robot radius 1.5 the walls move in by it: the goal is [18, 18].
 fn grown_square_with_start(start: &str) -> String {
     with_obstacles(
-        &format!("robot_radius = 1.5\n{}", HEAD.replace("[1, 1]", start)),
+        &format!(
+            "robot_radius = 1.5\n{}",
+            HEAD.replace("[1, 1]", start)
+                .replace("[19, 19]", "[18, 18]")
+        ),
         &["[[12, 8], [15, 8], [15, 12], [12, 12]]"],
     )
 }
@@ -406,7 +411,11 @@ fn refuses_start_in_pocket_closed_by_growing() {
         &["start [8, 8] lies in free space enclosed by obstacle 0"],
     );
     // Elsewhere the same map loads, with a note.
-    let head = format!("robot_radius = 1.2\n{HEAD}");
+    let head = format!(
+        "robot_radius = 1.2\n{}",
+        HEAD.replace("[1, 1]", "[2, 2]")
+            .replace("[19, 19]", "[18, 18]")
+    );
     let loaded = ok(&with_obstacles(&head, &[c]));
     assert!(
         matches!(&loaded.notes[..], [n] if matches!(n.kind, NoteKind::HolesFilled { holes: 1, .. }))
@@ -530,7 +539,7 @@ fn a_boundary_that_turns_back_is_refused_not_trimmed() {
 
 #[test]
 fn with_endpoints_checks_as_the_loader_does() {
-    let map = ok(&grown_square_with_start("[1, 1]")).map;
+    let map = ok(&grown_square_with_start("[2, 2]")).map;
     let moved = map.with_endpoints(pt(2.0, 3.0), pt(18.0, 17.0)).unwrap();
     assert_eq!(
         (moved.start(), moved.goal()),
@@ -551,6 +560,21 @@ fn with_endpoints_checks_as_the_loader_does() {
             point: Endpoint::Goal,
             at: pt(21.0, 1.0)
         }
+    );
+    // Inside the walls but closer to one than the radius: said so.
+    let e = map.with_endpoints(pt(1.0, 10.0), map.goal()).unwrap_err();
+    assert_eq!(
+        e.kind,
+        MapErrorKind::PointNearWall {
+            point: Endpoint::Start,
+            at: pt(1.0, 10.0),
+            radius: 1.5
+        }
+    );
+    assert_eq!(
+        map.bounds().min,
+        pt(1.5, 1.5),
+        "the walls moved in by the radius"
     );
     let e = map
         .with_endpoints(pt(f64::NAN, 1.0), map.goal())
