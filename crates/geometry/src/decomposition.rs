@@ -318,7 +318,8 @@ impl Decomposition {
                 ends: [end(from), end(to)],
             })
             .collect();
-        let bounds = cells_bounds(&cells);
+        let bounds = crate::map::overlay::rings_bounds(cells.iter().map(Polygon::vertices))
+            .ok_or(CellsError::Empty)?;
         Ok(Decomposition {
             bounds,
             obstacles,
@@ -460,16 +461,6 @@ fn clockwise_from(v: Point, back: Point, to: Point) -> f64 {
     } else {
         d
     }
-}
-
-fn cells_bounds(cells: &[Polygon]) -> Bounds {
-    let mut min = Point::new(f64::INFINITY, f64::INFINITY);
-    let mut max = Point::new(f64::NEG_INFINITY, f64::NEG_INFINITY);
-    for v in cells.iter().flat_map(|c| c.vertices()) {
-        min = min.inf(v);
-        max = max.sup(v);
-    }
-    Bounds { min, max }
 }
 
 #[cfg(test)]

@@ -10,7 +10,8 @@ use crate::load::{self, DecompositionOpt, Endpoints, MapInput};
 use crate::output::{Decimals, DecompositionJson};
 use crate::{Failure, emit};
 
-/// Build the MAKLINK decomposition of a map: free links and convex cells.
+/// Build a decomposition of a map (MAKLINK, a triangulation or a mesh's own cells, as
+/// `--decomposition` says): free links and convex cells.
 #[derive(clap::Args)]
 pub(crate) struct Args {
     #[command(flatten)]
