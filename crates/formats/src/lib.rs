@@ -12,6 +12,7 @@
 //! | Polyanya `.mesh` v2, v3 | [`parse_mesh`] | [`NavMesh`]: vertices, convex polygons, adjacency |
 //! | ROS map_server `.yaml` + PGM/PNG | [`image_path`], [`parse_ros_map`] | [`RosMap`]: cells and [`Region`]s in metres |
 //! | `.geojson` | [`parse_geojson`] | [`GeoMap`]: obstacles, boundary, start, goal |
+//! | any of them | [`load()`] | [`Source`]: a [`Map`](rcpso_geometry::Map) and a [`Decomposition`](rcpso_geometry::Decomposition) as a [`DecompositionChoice`] asks |
 //!
 //! Coordinates: grid cell (x, y) is the square [x, x+1] × [y, y+1] with y the row
 //! counted from the file's first row (no axis flipped); ROS maps are in metres in the
@@ -24,6 +25,7 @@
 
 pub mod gis;
 pub mod grid;
+pub mod load;
 pub mod mesh;
 pub mod movingai;
 pub mod region;
@@ -33,6 +35,7 @@ pub mod space;
 
 pub use gis::{GeoJsonError, GeoMap, parse_geojson};
 pub use grid::{Grid, GridError};
+pub use load::{Content, DecompositionChoice, Format, LoadError, LoadOptions, Source, load};
 pub use mesh::{MeshError, MeshPolygon, NavMesh, Neighbour, ShapeProblem, parse_mesh};
 pub use movingai::{GridMap, GridMapError, parse_map};
 pub use region::Region;

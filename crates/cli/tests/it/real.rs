@@ -317,7 +317,7 @@ fn decomposition_choices_and_refusals() {
         ),
         (
             vec!["check", "maps/paper.toml", "--simplify", "0.1"],
-            "--simplify 0.1 applies to traced and vector maps",
+            "--simplify 0.1 does not apply to .toml maps",
         ),
         (
             vec!["check", "maps/l-room.geojson", "--robot-radius=-1"],

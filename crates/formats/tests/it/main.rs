@@ -4,6 +4,7 @@
 #![allow(clippy::print_stderr)]
 
 mod examples;
+mod load;
 mod mutated;
 mod real;
 mod trace;

@@ -1,0 +1,114 @@
+//! `load`: every example map in `maps/` from its bytes to a decomposition, with the
+//! decomposition choices each format takes and refuses.
+
+use std::path::PathBuf;
+
+use rcpso_formats::load::{DecompositionChoice, Format, LoadError, LoadOptions, Source, load};
+
+fn maps_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../maps")
+}
+
+/// Loads `maps/NAME` as the command line does: the bytes, and a YAML's image beside it.
+fn load_example(name: &str, options: &LoadOptions) -> Result<Source, LoadError> {
+    let path = maps_dir().join(name);
+    let bytes = std::fs::read(&path).expect("the example map is readable");
+    let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("");
+    let format = Format::from_extension(ext).expect("an example has a known extension");
+    let image = format
+        .companion(name, &bytes)?
+        .map(|image| std::fs::read(maps_dir().join(image)).expect("the image is readable"));
+    load(format, name, &bytes, image.as_deref(), options)
+}
+
+/// The sum of the cells' shoelace areas.
+fn cells_area(d: &rcpso_formats::geometry::Decomposition) -> f64 {
+    d.cells
+        .iter()
+        .map(|c| {
+            let v = c.polygon.vertices();
+            (0..v.len())
+                .map(|i| {
+                    let (a, b) = (v[i], v[(i + 1) % v.len()]);
+                    a.x * b.y - a.y * b.x
+                })
+                .sum::<f64>()
+                / 2.0
+        })
+        .sum()
+}
+
+#[test]
+fn every_example_map_loads_and_decomposes() {
+    let mut seen = 0;
+    for entry in std::fs::read_dir(maps_dir()).expect("maps/ is readable") {
+        let path = entry.expect("a directory entry").path();
+        let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
+        let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("");
+        if Format::from_extension(ext).is_none() {
+            continue;
+        }
+        let source =
+            load_example(name, &LoadOptions::default()).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let d = source
+            .decomposition(DecompositionChoice::Auto)
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert!(!d.cells.is_empty(), "{name}: no cells");
+        assert!(cells_area(&d) > 0.0, "{name}");
+        // Every map can be given endpoints: a free point stands for both.
+        let p = source
+            .free_point()
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        let map = source.map(Some(p), Some(p));
+        assert!(map.is_ok(), "{name}: {:?}", map.err());
+        seen += 1;
+    }
+    assert!(seen >= 8, "only {seen} example maps");
+}
+
+#[test]
+fn choices_each_format_refuses_say_so() {
+    let options = LoadOptions::default();
+    let mesh = load_example("l-corridor.mesh", &options).unwrap();
+    for choice in [DecompositionChoice::Cdt, DecompositionChoice::Maklink] {
+        let e = mesh.decomposition(choice).unwrap_err();
+        assert!(e.is_input_fault(), "{e}");
+        assert!(e.to_string().starts_with("l-corridor.mesh: "), "{e}");
+    }
+    let paper = load_example("paper.toml", &options).unwrap();
+    let e = paper.decomposition(DecompositionChoice::Mesh).unwrap_err();
+    assert!(e.to_string().contains("needs a navigation mesh"), "{e}");
+    // The triangulation of the paper's rectangle is a decomposition too.
+    let cdt = paper.decomposition(DecompositionChoice::Cdt).unwrap();
+    let maklink = paper.decomposition(DecompositionChoice::Auto).unwrap();
+    assert_eq!(maklink.links.len(), 25);
+    assert!((cells_area(&cdt) - cells_area(&maklink)).abs() < 1e-6 * cells_area(&maklink));
+}
+
+#[test]
+fn a_grid_without_endpoints_names_what_is_missing() {
+    let source = load_example("warehouse.map", &LoadOptions::default()).unwrap();
+    assert!(source.is_grid());
+    let e = source.map(Some(rcpso_formats::geometry::Point::new(1.5, 1.5)), None);
+    match e {
+        Err(LoadError::MissingEndpoints {
+            start: false,
+            goal: true,
+            ..
+        }) => {}
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn a_robot_radius_shrinks_a_vector_map() {
+    let area = |r: Option<f64>| {
+        let options = LoadOptions {
+            robot_radius: r,
+            simplify: None,
+        };
+        let source = load_example("l-room.geojson", &options).unwrap();
+        cells_area(&source.decomposition(DecompositionChoice::Auto).unwrap())
+    };
+    assert!(area(Some(0.5)) < area(None));
+}
