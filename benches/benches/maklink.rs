@@ -1,12 +1,13 @@
-//! MAKLINK decomposition speed on random maps (10, 100, 1,000 obstacles) and on a single
-//! obstacle with 20,000 vertices.
+//! MAKLINK decomposition speed on random maps (10, 100, 1,000 obstacles), on a single
+//! obstacle with 20,000 vertices (a spiky star, a circle of 2,000 to 20,000 vertices:
+//! every vertex gets a link), and on 400 obstacles whose walls lie 1e11 away.
 #![allow(missing_docs)]
 
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use rcpso_benches::{random_map, star};
-use rcpso_geometry::{Bounds, Point, maklink};
+use rcpso_geometry::{Bounds, Point, Polygon, maklink};
 
 fn bench_maklink(c: &mut Criterion) {
     let mut group = c.benchmark_group("maklink");
@@ -36,7 +37,45 @@ fn bench_maklink(c: &mut Criterion) {
             },
         );
     }
+    for n in [2_000, 20_000] {
+        let obstacle = [circle(n)];
+        group.throughput(Throughput::Elements(n as u64));
+        group.bench_with_input(BenchmarkId::new("circle", n), &obstacle, |b, obstacle| {
+            b.iter(|| maklink::decompose(&bounds, black_box(obstacle), &[]).expect("decomposes"))
+        });
+    }
+    // The random map's obstacles with the walls' lower corner moved from (0, 0) to
+    // (-1e11, -1e11): as fast as at the origin.
+    let map = random_map(400);
+    let far = Bounds {
+        min: Point::new(-1e11, -1e11),
+        max: map.bounds().max,
+    };
+    let obstacles: Vec<_> = map.obstacles().iter().map(|o| o.polygon.clone()).collect();
+    for (name, bounds) in [("near", map.bounds()), ("far", far)] {
+        group.bench_with_input(
+            BenchmarkId::new("bounds-400", name),
+            &bounds,
+            |b, bounds| {
+                b.iter(|| {
+                    maklink::decompose(bounds, black_box(&obstacles), &[]).expect("decomposes")
+                })
+            },
+        );
+    }
     group.finish();
+}
+
+/// A circle of `n` vertices, radius 400 around (500, 500).
+fn circle(n: usize) -> Polygon {
+    let vertices = (0..n)
+        .map(|i| {
+            let a = std::f64::consts::TAU * i as f64 / n as f64;
+            Point::new(500.0 + 400.0 * a.cos(), 500.0 + 400.0 * a.sin())
+        })
+        .collect();
+    // tidy: allow(unwrap) a bench fixture from a known-valid input; a failure is a broken checkout
+    Polygon::new(vertices).expect("a circle is a valid polygon")
 }
 
 criterion_group!(benches, bench_maklink);

@@ -46,9 +46,6 @@ pub(crate) struct FreeSpace<'a> {
     edges: SegmentIndex,
     accepted: SegmentIndex,
     pub(crate) links: Vec<Link>,
-    /// How close (in map units) a generated link may pass to an obstacle vertex that is
-    /// not its end: a tiny fraction of the map's size. See [`FreeSpace::is_sliver`].
-    clearance: f64,
 }
 
 /// The sine of the smallest angle a generated link may make with an edge or link at its
@@ -57,18 +54,6 @@ pub(super) const MIN_SINE: f64 = 1e-9;
 
 impl<'a> FreeSpace<'a> {
     pub(crate) fn new(bounds: Bounds, obstacles: &'a [Polygon]) -> Self {
-        let (w, h) = bounds.size();
-        // The map's size, for tolerances that are fractions of it; and the magnitude of
-        // its coordinates, for the rounding of bounding boxes (far from the origin, one
-        // unit in the last place is large).
-        let size = w.abs().max(h.abs());
-        let magnitude = bounds
-            .min
-            .coords
-            .abs()
-            .max()
-            .max(bounds.max.coords.abs().max());
-        let margin = 1e-9 * size + 1e-13 * magnitude;
         let mut offsets = Vec::with_capacity(obstacles.len());
         let mut owner = Vec::new();
         let mut positions = Vec::new();
@@ -98,10 +83,9 @@ impl<'a> FreeSpace<'a> {
             positions,
             fans,
             by_position,
-            edges: SegmentIndex::new(segments, margin),
-            accepted: SegmentIndex::new(Vec::new(), margin),
+            edges: SegmentIndex::new(segments),
+            accepted: SegmentIndex::new(Vec::new()),
             links: Vec::new(),
-            clearance: 1e-10 * size,
         }
     }
 
@@ -446,7 +430,9 @@ impl<'a> FreeSpace<'a> {
                     Kind::Wall(g, wall, foot),
                 )));
             }
-            let mut stream = tree.nearest_neighbor_iter(&[p.x, p.y]);
+            let rays = self.fans[g].rays();
+            let free = (rays[0], rays[rays.len() - 1]);
+            let mut stream = super::cone::ConeStream::new(&tree, p, free);
             self.push_next(&mut heap, g, &mut stream);
             *slot = Some(stream);
         }
@@ -499,7 +485,11 @@ impl<'a> FreeSpace<'a> {
         if !was_needy.contains(&true) || (skip_slivers && self.is_sliver(a, b)) {
             return 0;
         }
-        let clearance = if skip_slivers { self.clearance } else { 0.0 };
+        let clearance = if skip_slivers {
+            super::index::clearance(self.point(a), self.point(b))
+        } else {
+            0.0
+        };
         let Ok(sectors) = self.check(a, b, clearance) else {
             return 0;
         };

@@ -73,6 +73,8 @@ impl Subdivision {
     pub(super) fn faces(&self) -> Result<Vec<Cell>, PolygonError> {
         let mut seen: Vec<Vec<bool>> = self.out.iter().map(|f| vec![false; f.len()]).collect();
         let mut cells = Vec::new();
+        // A face has at most as many sides as the subdivision has half-edges.
+        let limit: usize = self.out.iter().map(Vec::len).sum();
         for start in 0..self.out.len() {
             for first in 0..self.out[start].len() {
                 if seen[start][first] || !self.out[start][first].free_on_left {
@@ -81,8 +83,6 @@ impl Subdivision {
                 let mut ring = Vec::new();
                 let mut links = Vec::new();
                 let (mut tail, mut slot) = (start, first);
-                // A face has at most as many sides as the subdivision has half-edges.
-                let limit: usize = self.out.iter().map(Vec::len).sum();
                 for _ in 0..=limit {
                     if seen[tail][slot] {
                         break;

@@ -129,7 +129,6 @@ struct Space {
     edge_index: SegmentIndex,
     accepted: SegmentIndex,
     links: Vec<Built>,
-    clearance: f64,
 }
 
 /// An edge box and its (ring, edge index).
@@ -249,16 +248,6 @@ impl Space {
     fn new(space: &FreeSpace) -> Space {
         let mut rings = collect_rings(space);
         split_contacts(&mut rings);
-        let bounds = space.bounds();
-        let (w, h) = bounds.size();
-        let size = w.abs().max(h.abs());
-        let magnitude = bounds
-            .min
-            .coords
-            .abs()
-            .max()
-            .max(bounds.max.coords.abs().max());
-        let margin = 1e-9 * size + 1e-13 * magnitude;
         let mut positions = Vec::new();
         let mut by_position: HashMap<(u64, u64), usize> = HashMap::new();
         let mut corners_at: Vec<Vec<usize>> = Vec::new();
@@ -323,7 +312,7 @@ impl Space {
                 fans[c] = Fan::new(first, last);
             }
         }
-        let edge_index = SegmentIndex::new(edges.iter().map(|e| (e.a, e.b)).collect(), margin);
+        let edge_index = SegmentIndex::new(edges.iter().map(|e| (e.a, e.b)).collect());
         Space {
             rings,
             positions,
@@ -335,9 +324,8 @@ impl Space {
             fans,
             edges,
             edge_index,
-            accepted: SegmentIndex::new(Vec::new(), margin),
+            accepted: SegmentIndex::new(Vec::new()),
             links: Vec::new(),
-            clearance: 1e-10 * size,
         }
     }
 
@@ -443,7 +431,11 @@ impl Space {
         if skip_slivers && self.is_sliver(a, b) {
             return 0;
         }
-        let clearance = if skip_slivers { self.clearance } else { 0.0 };
+        let clearance = if skip_slivers {
+            super::index::clearance(self.point(a), self.point(b))
+        } else {
+            0.0
+        };
         let Some(mut sectors) = self.check(a, b, clearance) else {
             return 0;
         };
@@ -610,7 +602,9 @@ impl Space {
                     kind: Kind::Foot(g, e, foot),
                 }));
             }
-            let mut stream = tree.nearest_neighbor_iter(&[p.x, p.y]);
+            let rays = self.fans[g].rays();
+            let free = (rays[0], rays[rays.len() - 1]);
+            let mut stream = super::cone::ConeStream::new(&tree, p, free);
             self.push_next(&mut heap, g, &mut stream);
             *slot = Some(stream);
         }

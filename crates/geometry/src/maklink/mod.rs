@@ -38,6 +38,7 @@
 
 mod build;
 mod cells;
+mod cone;
 mod fan;
 pub mod general;
 mod index;

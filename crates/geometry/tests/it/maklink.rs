@@ -490,3 +490,47 @@ fn obstacles_a_hair_apart_still_decompose() {
         check_invariants(&d);
     }
 }
+
+/// The walls 1e11 away from 400 obstacles near the origin: tolerances and box margins
+/// local to each link, not a fraction of the map's extent (which once grew past the
+/// obstacles' spacing, and made every segment query meet every edge: minutes).
+#[test]
+fn far_bounds_400_decomposes_soundly() {
+    let text = include_str!("data/far-bounds-400-timeout.toml");
+    let (map, d) = super::invariants::sound_file(text, "far-bounds-400-timeout.toml");
+    assert_eq!(map.obstacles().len(), 400);
+    assert!(d.links.iter().any(|l| l.kind == LinkKind::Wall));
+    check_invariants(&d);
+}
+
+/// A circle of 4,000 vertices: every vertex has a free angle above 180° and gets a link,
+/// and the cells tile the free space (the streams of candidates skip what lies behind a
+/// vertex, which made this quadratic).
+#[test]
+fn a_circle_of_4000_vertices_links_every_vertex() {
+    let n = 4000;
+    let circle: Vec<Point> = (0..n)
+        .map(|i| {
+            let a = std::f64::consts::TAU * f64::from(i) / f64::from(n);
+            pt(500.0 + 400.0 * a.cos(), 500.0 + 400.0 * a.sin())
+        })
+        .collect();
+    let obstacles = [Polygon::new(circle.clone()).unwrap()];
+    let bounds = Bounds {
+        min: pt(0.0, 0.0),
+        max: pt(1000.0, 1000.0),
+    };
+    let d = decompose(&bounds, &obstacles, &[]).unwrap();
+    let ends: std::collections::HashSet<(u64, u64)> = d
+        .links
+        .iter()
+        .flat_map(|l| [l.from, l.to])
+        .map(|p| (p.x.to_bits(), p.y.to_bits()))
+        .collect();
+    let linked = circle
+        .iter()
+        .filter(|p| ends.contains(&(p.x.to_bits(), p.y.to_bits())))
+        .count();
+    assert_eq!(linked, n as usize);
+    check_invariants(&d);
+}
