@@ -15,6 +15,7 @@ use rstar::{AABB, ParentNode, RTree, RTreeNode};
 
 use super::fan::strictly_inside;
 use crate::Point;
+use crate::predicates::{Orientation, orient};
 
 /// A vertex of the tree: its position and its id.
 pub(super) type Vertex = GeomWithData<[f64; 2], usize>;
@@ -63,11 +64,13 @@ impl Ord for Entry<'_> {
 
 impl<'t> ConeStream<'t> {
     /// The stream of `tree`'s vertices from `at`. `free` are the first and last rays of
-    /// the point's free angle (counter-clockwise): where that angle is above 180°, the
-    /// wedge from the last to the first is skipped.
+    /// the point's free angle (counter-clockwise): where that angle is above 180° (and
+    /// short of a full turn), the wedge from the last to the first is skipped.
     pub(super) fn new(tree: &'t RTree<Vertex>, at: Point, free: (Point, Point)) -> Self {
         let (first, last) = free;
-        let behind = super::fan::is_reflex(at, first, last).then_some((last, first));
+        // A reflex angle short of a full turn leaves a convex wedge behind; a full turn
+        // (both rays one way) leaves none.
+        let behind = (orient(at, first, last) == Orientation::Right).then_some((last, first));
         let mut stream = ConeStream {
             at,
             behind,
@@ -90,18 +93,25 @@ impl<'t> ConeStream<'t> {
         }));
     }
 
-    /// Whether the whole box lies strictly inside the wedge behind the point (the wedge
-    /// is convex, so its four corners decide).
+    /// Whether the whole box lies strictly inside the wedge behind the point. The wedge
+    /// is convex: the open half-plane left of its first ray and the one right of its
+    /// last, and a box lies inside a half-plane when its corner deepest the other way
+    /// does (the signs of exact differences pick that corner).
     fn is_behind(&self, envelope: &AABB<[f64; 2]>) -> bool {
+        let Some((from, to)) = self.behind else {
+            return false;
+        };
         let (lo, hi) = (envelope.lower(), envelope.upper());
-        [
-            Point::new(lo[0], lo[1]),
-            Point::new(hi[0], lo[1]),
-            Point::new(hi[0], hi[1]),
-            Point::new(lo[0], hi[1]),
-        ]
-        .iter()
-        .all(|&c| self.is_point_behind(c))
+        let v = self.at;
+        let pick = |low: f64, high: f64, take_high: bool| if take_high { high } else { low };
+        // Least to the left of `v -> from`.
+        let (fx, fy) = (from.x - v.x, from.y - v.y);
+        let least_left = Point::new(pick(lo[0], hi[0], fy > 0.0), pick(lo[1], hi[1], fx < 0.0));
+        // Least to the right of `v -> to`.
+        let (tx, ty) = (to.x - v.x, to.y - v.y);
+        let least_right = Point::new(pick(lo[0], hi[0], ty < 0.0), pick(lo[1], hi[1], tx > 0.0));
+        orient(v, from, least_left) == Orientation::Left
+            && orient(v, to, least_right) == Orientation::Right
     }
 
     /// Whether `p` lies strictly inside the wedge behind the point.
@@ -208,5 +218,47 @@ mod tests {
         assert_eq!(got, want);
         // Only the vertex itself, its two neighbours and the points outside remain.
         assert_eq!(got.len(), 3 + 50, "{got:?}");
+    }
+
+    /// The two-corner box test agrees with "all four corners strictly inside" on
+    /// random wedges and boxes, degenerate ones (boxes of zero width, corners on a
+    /// ray) included.
+    #[test]
+    fn box_test_matches_the_four_corners() {
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            f64::from((state % 21) as u32) - 10.0
+        };
+        let t = tree(&[Point::new(0.0, 0.0)]);
+        let mut pruned = 0;
+        for _ in 0..20_000 {
+            let at = Point::new(next(), next());
+            let (first, last) = (Point::new(next(), next()), Point::new(next(), next()));
+            if first == at || last == at {
+                continue;
+            }
+            let stream = ConeStream::new(&t, at, (first, last));
+            let (x0, x1, y0, y1) = (next(), next(), next(), next());
+            let envelope = AABB::from_corners([x0.min(x1), y0.min(y1)], [x0.max(x1), y0.max(y1)]);
+            let (lo, hi) = (envelope.lower(), envelope.upper());
+            let corners = [
+                Point::new(lo[0], lo[1]),
+                Point::new(hi[0], lo[1]),
+                Point::new(hi[0], hi[1]),
+                Point::new(lo[0], hi[1]),
+            ];
+            let want =
+                stream.behind.is_some() && corners.iter().all(|&c| stream.is_point_behind(c));
+            assert_eq!(
+                stream.is_behind(&envelope),
+                want,
+                "{at:?} {first:?} {last:?} {envelope:?}"
+            );
+            pruned += usize::from(want);
+        }
+        assert!(pruned > 1000, "{pruned}");
     }
 }
