@@ -30,17 +30,21 @@ pub(super) struct ConeStream<'t> {
     heap: BinaryHeap<Reverse<Entry<'t>>>,
 }
 
-enum Item<'t> {
-    Node(&'t ParentNode<Vertex>),
-    Leaf(&'t Vertex),
-}
-
+/// A subtree or a vertex, by the squared distance of its box from the point.
 struct Entry<'t> {
     distance_2: f64,
-    /// Nodes before leaves at one distance, so that every leaf at that distance is
-    /// known before the first is given; leaves then by id.
-    order: (bool, usize),
-    item: Item<'t>,
+    node: &'t RTreeNode<Vertex>,
+}
+
+impl Entry<'_> {
+    /// Subtrees before vertices at one distance, so that every vertex at that distance
+    /// is known before the first is given; vertices then by id.
+    fn order(&self) -> (bool, usize) {
+        match self.node {
+            RTreeNode::Leaf(v) => (true, v.data),
+            RTreeNode::Parent(_) => (false, 0),
+        }
+    }
 }
 
 impl PartialEq for Entry<'_> {
@@ -58,7 +62,7 @@ impl Ord for Entry<'_> {
     fn cmp(&self, other: &Self) -> Ordering {
         self.distance_2
             .total_cmp(&other.distance_2)
-            .then(self.order.cmp(&other.order))
+            .then_with(|| self.order().cmp(&other.order()))
     }
 }
 
@@ -76,21 +80,36 @@ impl<'t> ConeStream<'t> {
             behind,
             heap: BinaryHeap::new(),
         };
-        stream.push_node(tree.root());
+        stream.push_children(tree.root());
         stream
     }
 
-    fn push_node(&mut self, node: &'t ParentNode<Vertex>) {
-        let envelope = node.envelope();
-        if self.is_behind(&envelope) {
-            return;
+    /// Pushes the children of `node` that do not lie behind the point.
+    fn push_children(&mut self, node: &'t ParentNode<Vertex>) {
+        let at = [self.at.x, self.at.y];
+        for child in node.children() {
+            let distance_2 = match child {
+                RTreeNode::Parent(p) => {
+                    let envelope = p.envelope();
+                    if self.is_behind(&envelope) {
+                        continue;
+                    }
+                    envelope.distance_2(&at)
+                }
+                RTreeNode::Leaf(v) => {
+                    let &[x, y] = v.geom();
+                    if self.is_point_behind(Point::new(x, y)) {
+                        continue;
+                    }
+                    let (dx, dy) = (x - at[0], y - at[1]);
+                    dx * dx + dy * dy
+                }
+            };
+            self.heap.push(Reverse(Entry {
+                distance_2,
+                node: child,
+            }));
         }
-        let distance_2 = envelope.distance_2(&[self.at.x, self.at.y]);
-        self.heap.push(Reverse(Entry {
-            distance_2,
-            order: (false, 0),
-            item: Item::Node(node),
-        }));
     }
 
     /// Whether the whole box lies strictly inside the wedge behind the point. The wedge
@@ -126,27 +145,9 @@ impl<'t> Iterator for ConeStream<'t> {
 
     fn next(&mut self) -> Option<&'t Vertex> {
         while let Some(Reverse(entry)) = self.heap.pop() {
-            match entry.item {
-                Item::Leaf(v) => return Some(v),
-                Item::Node(node) => {
-                    for child in node.children() {
-                        match child {
-                            RTreeNode::Parent(p) => self.push_node(p),
-                            RTreeNode::Leaf(v) => {
-                                let &[x, y] = v.geom();
-                                if self.is_point_behind(Point::new(x, y)) {
-                                    continue;
-                                }
-                                let (dx, dy) = (x - self.at.x, y - self.at.y);
-                                self.heap.push(Reverse(Entry {
-                                    distance_2: dx * dx + dy * dy,
-                                    order: (true, v.data),
-                                    item: Item::Leaf(v),
-                                }));
-                            }
-                        }
-                    }
-                }
+            match entry.node {
+                RTreeNode::Leaf(v) => return Some(v),
+                RTreeNode::Parent(p) => self.push_children(p),
             }
         }
         None
