@@ -13,7 +13,6 @@ use std::collections::BinaryHeap;
 use rstar::primitives::GeomWithData;
 use rstar::{AABB, ParentNode, RTree, RTreeNode};
 
-use super::fan::strictly_inside;
 use crate::Point;
 use crate::predicates::{Orientation, orient};
 
@@ -133,10 +132,13 @@ impl<'t> ConeStream<'t> {
             && orient(v, to, least_right) == Orientation::Right
     }
 
-    /// Whether `p` lies strictly inside the wedge behind the point.
+    /// Whether `p` lies strictly inside the wedge behind the point (convex: left of its
+    /// first ray, right of its last).
     fn is_point_behind(&self, p: Point) -> bool {
-        self.behind
-            .is_some_and(|(from, to)| strictly_inside(self.at, from, to, p))
+        self.behind.is_some_and(|(from, to)| {
+            orient(self.at, from, p) == Orientation::Left
+                && orient(self.at, to, p) == Orientation::Right
+        })
     }
 }
 
@@ -156,6 +158,7 @@ impl<'t> Iterator for ConeStream<'t> {
 
 #[cfg(test)]
 mod tests {
+    use super::super::fan::strictly_inside;
     use super::*;
 
     fn tree(points: &[Point]) -> RTree<Vertex> {
