@@ -24,7 +24,7 @@
 
 use std::collections::HashMap;
 
-use rstar::RTree;
+use rstar::{Envelope as _, RTree};
 
 use crate::grow::{GrowOptions, grow};
 use crate::map::overlay::{self, Shape};
@@ -792,8 +792,19 @@ fn validate(components: &[Component]) -> Result<(), FreeSpaceError> {
             }
         }
     }
-    // Holes inside their outer ring and not inside each other.
+    // Holes inside their outer ring and not inside each other (only holes whose boxes
+    // hold the hole's box can hold the hole: an R-tree of the boxes finds them).
     for (ci, c) in components.iter().enumerate() {
+        let hole_boxes: Vec<Boxed> = c
+            .holes
+            .iter()
+            .enumerate()
+            .map(|(id, h)| Boxed {
+                env: polygon_box(h),
+                id,
+            })
+            .collect();
+        let tree = RTree::bulk_load(hole_boxes.clone());
         for (hi, h) in c.holes.iter().enumerate() {
             if !ring_inside(h, &c.outer) || same_ring(h, &c.outer) {
                 return Err(FreeSpaceError::HoleOutside {
@@ -801,8 +812,16 @@ fn validate(components: &[Component]) -> Result<(), FreeSpaceError> {
                     hole: hi,
                 });
             }
-            for (hj, g) in c.holes.iter().enumerate() {
-                if hj != hi && ring_inside(h, g) && (hi > hj || !same_ring(h, g)) {
+            let env = &hole_boxes[hi].env;
+            let mut holders: Vec<usize> = tree
+                .locate_in_envelope_intersecting(env)
+                .filter(|b| b.id != hi && b.env.contains_envelope(env))
+                .map(|b| b.id)
+                .collect();
+            holders.sort_unstable();
+            for hj in holders {
+                let g = &c.holes[hj];
+                if ring_inside(h, g) && (hi > hj || !same_ring(h, g)) {
                     return Err(FreeSpaceError::HolesNested {
                         component: ci,
                         hole: hi,
