@@ -10,6 +10,7 @@
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
+use std::sync::Mutex;
 
 use rcpso_geometry::predicates::{Orientation, orient};
 use rcpso_geometry::{Decomposition, Point};
@@ -19,6 +20,7 @@ use crate::corridor::Corridor;
 use crate::error::{DecompositionError, PlanError};
 use crate::mesh::Mesh;
 use crate::network::check_finite;
+use crate::polyanya::{Cells, Scratch, search};
 use crate::visibility::{Expander, Node, Nodes};
 
 /// The shortest collision-free path and the corridor of free links it crosses.
@@ -65,8 +67,10 @@ pub fn global_shortest_path(
 }
 
 /// Many shortest-path queries on one decomposition: the mesh (cell adjacency, corners,
-/// a point-location index) is built once, then each query runs
-/// [`global_shortest_path`]'s search on it.
+/// a point-location index, the cells in flat arrays) is built once, then each query
+/// runs the Polyanya search (Cui, Harabor and Grastien, IJCAI 2017) on it, reusing its
+/// arrays from query to query (behind a mutex: a `Navigator` can be shared between
+/// threads; a query that finds them in use allocates its own).
 ///
 /// ```
 /// use rcpso_graph::geometry::{Decomposition, Point, Polygon};
@@ -88,6 +92,8 @@ pub fn global_shortest_path(
 #[derive(Debug)]
 pub struct Navigator<'d> {
     mesh: Mesh<'d>,
+    cells: Cells,
+    scratch: Mutex<Scratch>,
 }
 
 impl<'d> Navigator<'d> {
@@ -101,8 +107,12 @@ impl<'d> Navigator<'d> {
     /// O(sum over cells of edges x links of the cell), linear in practice, plus
     /// O(c log c) for the point-location index of c cells.
     pub fn new(decomposition: &'d Decomposition) -> Result<Self, PlanError> {
+        let mesh = Mesh::new(decomposition)?;
+        let cells = Cells::new(&mesh);
         Ok(Navigator {
-            mesh: Mesh::new(decomposition)?,
+            mesh,
+            cells,
+            scratch: Mutex::new(Scratch::default()),
         })
     }
 
@@ -113,36 +123,118 @@ impl<'d> Navigator<'d> {
     /// As [`global_shortest_path`].
     ///
     /// # Complexity
-    /// As [`global_shortest_path`] without building the mesh; O(n) for the search's
-    /// arrays over n corners.
+    /// Point location O(log c) expected, then the search: each expansion costs the size
+    /// of one cell, each open-list operation O(log N); it expands the search nodes whose
+    /// f = g + h is below the optimal length (each corner as a root once per improvement
+    /// of its g), in practice the cells near the optimal path. The corridor costs
+    /// O(links) plus the fans at the bends.
     pub fn shortest_path(&self, start: Point, goal: Point) -> Result<GlobalPath, PlanError> {
         check_finite(start, goal)?;
         let mesh = &self.mesh;
-        let decomposition = mesh.dec;
-        let nodes = Nodes::new(mesh, start, goal)?;
-        let mut expander = Expander::new(mesh);
-        let path = astar(&nodes, &mut expander)?;
-        let points: Vec<Point> = path.iter().map(|&v| nodes.position(v)).collect();
-        let length = points
-            .windows(2)
-            .map(|w| nalgebra::distance(&w[0], &w[1]))
-            .sum();
-        let links = corridor_links(&nodes, &mut expander, &path)?;
-        let corridor = Corridor::new(
+        let start_cells = mesh.cells_containing(start);
+        if start_cells.is_empty() {
+            return Err(PlanError::StartNotFree(start));
+        }
+        let goal_cells = mesh.cells_containing(goal);
+        if goal_cells.is_empty() {
+            return Err(PlanError::GoalNotFree(goal));
+        }
+        let mut own = None;
+        let mut guard = self.scratch.try_lock().ok();
+        let scratch = match guard.as_deref_mut() {
+            Some(s) => s,
+            None => own.insert(Scratch::default()),
+        };
+        let found = search(
+            mesh,
+            &self.cells,
+            scratch,
             start,
+            &start_cells,
             goal,
-            links
-                .iter()
-                .map(|&l| (decomposition.links[l].from, decomposition.links[l].to))
-                .collect(),
-        );
-        Ok(GlobalPath {
-            length,
-            points,
-            links,
-            corridor,
-        })
+            &goal_cells,
+        )?;
+        drop(guard);
+        let mut links: Vec<usize> = Vec::new();
+        let mut previous: Option<usize> = None;
+        for &(cell, link, corner) in &found.chain {
+            if let Some(l) = link {
+                push_link(&mut links, l);
+            }
+            if let (Some(id), Some(from)) = (corner, previous) {
+                for l in mesh.fan(id, from, cell).unwrap_or_default() {
+                    push_link(&mut links, l);
+                }
+            }
+            previous = Some(cell);
+        }
+        Ok(assemble(mesh.dec, start, goal, found.points, links))
     }
+}
+
+/// The path through `points` with its corridor of `links`.
+fn assemble(
+    decomposition: &Decomposition,
+    start: Point,
+    goal: Point,
+    points: Vec<Point>,
+    links: Vec<usize>,
+) -> GlobalPath {
+    let length = points
+        .windows(2)
+        .map(|w| nalgebra::distance(&w[0], &w[1]))
+        .sum();
+    let corridor = Corridor::new(
+        start,
+        goal,
+        links
+            .iter()
+            .map(|&l| (decomposition.links[l].from, decomposition.links[l].to))
+            .collect(),
+    );
+    GlobalPath {
+        length,
+        points,
+        links,
+        corridor,
+    }
+}
+
+/// Appends link `l` to a corridor's links, or takes it off again when the path comes
+/// straight back across it.
+fn push_link(links: &mut Vec<usize>, l: usize) {
+    if links.last() == Some(&l) {
+        links.pop();
+    } else {
+        links.push(l);
+    }
+}
+
+/// [`global_shortest_path`] by the previous search, kept as a reference for tests: A*
+/// over the reduced visibility graph (start, goal and the convex obstacle vertices),
+/// discovered lazily by pushing each node's view cones through the cells.
+///
+/// # Errors
+/// As [`global_shortest_path`].
+///
+/// # Complexity
+/// A* expands each of the n + 2 nodes at most once; an expansion costs time
+/// proportional to the view cones it pushes (about the size of the node's visibility
+/// region in practice, O(n^2) in the worst case), plus O(log n) per relaxed edge; the
+/// corridor costs one more expansion per path piece. Worst case O(n^3).
+pub fn visibility_graph_shortest_path(
+    decomposition: &Decomposition,
+    start: Point,
+    goal: Point,
+) -> Result<GlobalPath, PlanError> {
+    check_finite(start, goal)?;
+    let mesh = Mesh::new(decomposition)?;
+    let nodes = Nodes::new(&mesh, start, goal)?;
+    let mut expander = Expander::new(&mesh);
+    let path = astar(&nodes, &mut expander)?;
+    let points: Vec<Point> = path.iter().map(|&v| nodes.position(v)).collect();
+    let links = corridor_links(&nodes, &mut expander, &path)?;
+    Ok(assemble(decomposition, start, goal, points, links))
 }
 
 /// A* over the lazily expanded reduced visibility graph: the node sequence from start
@@ -234,13 +326,7 @@ fn corridor_links(
     path: &[Node],
 ) -> Result<Vec<usize>, DecompositionError> {
     let mut links: Vec<usize> = Vec::new();
-    let push = |links: &mut Vec<usize>, l: usize| {
-        if links.last() == Some(&l) {
-            links.pop();
-        } else {
-            links.push(l);
-        }
-    };
+    let push = push_link;
     let mut arrival: Option<usize> = None;
     for w in path.windows(2) {
         let (u, v) = (w[0], w[1]);

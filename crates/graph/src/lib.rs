@@ -61,12 +61,13 @@ pub mod exact;
 pub mod global;
 mod mesh;
 pub mod network;
+mod polyanya;
 mod visibility;
 
 pub use corridor::Corridor;
 pub use error::{CorridorError, DecompositionError, PlanError};
 pub use exact::{CorridorOptimum, exact_corridor};
-pub use global::{GlobalPath, Navigator, global_shortest_path};
+pub use global::{GlobalPath, Navigator, global_shortest_path, visibility_graph_shortest_path};
 pub use network::{NetworkGraph, NetworkNode, NetworkPath, dijkstra_path, network_shortest_path};
 
 /// The geometry crate (`rcpso-geometry`), for building the maps and decompositions

@@ -25,14 +25,16 @@ pub(crate) enum Node {
 
 /// A ray from the viewpoint `q`: towards a point, or away from it.
 #[derive(Clone, Copy, Debug, PartialEq)]
-enum Ray {
+pub(crate) enum Ray {
+    /// Towards the point.
     To(Point),
+    /// Away from the point.
     Away(Point),
 }
 
 /// The turn from ray `a` to ray `b` seen from `q`, as `orient(q, a, b)` would give for
 /// points on them (exact: an `Away` ray just flips the sign).
-fn turn(q: Point, a: Ray, b: Ray) -> Orientation {
+pub(crate) fn turn(q: Point, a: Ray, b: Ray) -> Orientation {
     let (pa, fa) = match a {
         Ray::To(p) => (p, false),
         Ray::Away(p) => (p, true),
@@ -55,8 +57,66 @@ fn turn(q: Point, a: Ray, b: Ray) -> Orientation {
 
 /// Whether ray `x` lies in the closed cone from `r` counter-clockwise to `l` (an angle
 /// strictly between 0 and 180 degrees). Exact for any `x`.
-fn member(q: Point, r: Ray, l: Ray, x: Ray) -> bool {
+pub(crate) fn member(q: Point, r: Ray, l: Ray, x: Ray) -> bool {
     turn(q, r, x) != Orientation::Right && turn(q, x, l) != Orientation::Right
+}
+
+/// Whether `x` lies in the closed cone `(r, l)` from `q` (right bound, left bound).
+/// Exact.
+pub(crate) fn in_cone(q: Point, (r, l): (Ray, Ray), x: Point) -> bool {
+    turn(q, r, Ray::To(x)) != Orientation::Right && turn(q, l, Ray::To(x)) != Orientation::Left
+}
+
+/// The part of the view from `q` through `cone` (`None`: everything; `wedge`: bounds
+/// that may be far from the edge, a tangent wedge at a root vertex) that crosses the
+/// cell edge `a -> b` (counter-clockwise round its cell, so `q` sees it from inside when
+/// `b` is left of `a`): its right and left bounds, or `None` when that part is empty or
+/// a single ray. Exact.
+pub(crate) fn clip(
+    q: Point,
+    cone: Option<(Ray, Ray)>,
+    wedge: bool,
+    a: Point,
+    b: Point,
+) -> Option<(Ray, Ray)> {
+    let (a, b) = (Ray::To(a), Ray::To(b));
+    let (r, l) = match cone {
+        None => (a, b),
+        Some((r, l)) if wedge => {
+            // Bounds and edge may be far apart: intersect two cones exactly.
+            if turn(q, a, b) != Orientation::Left {
+                return None;
+            }
+            let nr = if member(q, a, b, r) {
+                r
+            } else if member(q, r, l, a) {
+                a
+            } else {
+                return None;
+            };
+            let nl = if member(q, a, b, l) {
+                l
+            } else if member(q, r, l, b) {
+                b
+            } else {
+                return None;
+            };
+            (nr, nl)
+        }
+        Some((r, l)) => (
+            if turn(q, r, a) == Orientation::Right {
+                r
+            } else {
+                a
+            },
+            if turn(q, l, b) == Orientation::Left {
+                l
+            } else {
+                b
+            },
+        ),
+    };
+    (turn(q, r, l) == Orientation::Left).then_some((r, l))
 }
 
 /// A view cone inside one cell: the cell, the link it came in by, the cone's right and
@@ -225,10 +285,7 @@ impl Expander {
             }
         }
         self.stack.extend((0..self.frames.len()).rev());
-        let in_cone = |(r, l): (Ray, Ray), x: Point| {
-            turn(q, r, Ray::To(x)) != Orientation::Right
-                && turn(q, l, Ray::To(x)) != Orientation::Left
-        };
+        let in_cone = |cone: (Ray, Ray), x: Point| in_cone(q, cone, x);
         while let Some(f) = self.stack.pop() {
             let frame = self.frames[f];
             let cell = frame.cell;
@@ -261,46 +318,9 @@ impl Expander {
                 if acr.link == frame.entry {
                     continue;
                 }
-                let (a, b) = (Ray::To(vs[j]), Ray::To(vs[(j + 1) % m]));
-                let (r, l) = match frame.cone {
-                    None => (a, b),
-                    Some((r, l)) if frame.wedge => {
-                        // Bounds and edge may be far apart: intersect two cones exactly.
-                        if turn(q, a, b) != Orientation::Left {
-                            continue;
-                        }
-                        let nr = if member(q, a, b, r) {
-                            r
-                        } else if member(q, r, l, a) {
-                            a
-                        } else {
-                            continue;
-                        };
-                        let nl = if member(q, a, b, l) {
-                            l
-                        } else if member(q, r, l, b) {
-                            b
-                        } else {
-                            continue;
-                        };
-                        (nr, nl)
-                    }
-                    Some((r, l)) => (
-                        if turn(q, r, a) == Orientation::Right {
-                            r
-                        } else {
-                            a
-                        },
-                        if turn(q, l, b) == Orientation::Left {
-                            l
-                        } else {
-                            b
-                        },
-                    ),
-                };
-                if turn(q, r, l) != Orientation::Left {
+                let Some((r, l)) = clip(q, frame.cone, frame.wedge, vs[j], vs[(j + 1) % m]) else {
                     continue;
-                }
+                };
                 if let Some(t) = target
                     && !in_cone((r, l), t)
                 {

@@ -7,4 +7,5 @@ mod mesh_peer;
 mod paper;
 mod peer;
 mod random;
+mod reference;
 mod star;

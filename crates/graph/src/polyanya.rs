@@ -1,0 +1,506 @@
+//! Shortest-path queries on the convex cells by the Polyanya search (Cui, Harabor and
+//! Grastien, "Compromise-free Pathfinding on a Navigation Mesh", IJCAI 2017), written
+//! from the paper's description.
+//!
+//! A search node is a root (the start, or an obstacle corner the path bends at) and the
+//! view cone from it into one cell: either through an interval of a link (the part of
+//! the link the root sees through its parent's cone), or, at a root, the whole cell (the
+//! start's cells) or a tangent wedge of the corner in each cell round it. Nodes are
+//! expanded in order of f = g + h: g is the length to the root, h the length from the
+//! root through the interval to the goal (the goal mirrored across the link's line when
+//! it is on the root's side), a lower bound, so the first goal popped is the optimum.
+//! Expanding a node pushes its cone through the links of its cell (the observable
+//! successors); every obstacle corner the cone sees that a shortest path can bend at
+//! becomes a new root (the non-observable successors: the corner's tangent wedges in the
+//! cells round it). Pruning, as in the paper: a root is expanded again only when reached
+//! by a strictly shorter g (root-level pruning); cells that lead nowhere (one link, no
+//! bend corner, not the goal's) are not entered (dead ends); and a node with a single
+//! successor from the same root is expanded at once, without the open list (collinear
+//! or intermediate expansions).
+//!
+//! Every topological decision (which side, which cone) is an exact orientation test on
+//! input points: cone bounds are rays from the root through mesh vertices (or away from
+//! them); only g and h are computed in floating point.
+
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+use rcpso_geometry::Point;
+use rcpso_geometry::predicates::{Orientation, orient};
+
+use crate::error::{DecompositionError, PlanError};
+use crate::mesh::Mesh;
+use crate::visibility::{Ray, clip, in_cone};
+
+const NONE: u32 = u32::MAX;
+
+/// The cells in flat arrays, for the search's inner loop.
+#[derive(Debug)]
+pub(crate) struct Cells {
+    /// Per cell, where its vertices start in `points` (one more entry at the end).
+    first: Vec<u32>,
+    /// The cells' vertices, counter-clockwise, cell after cell.
+    points: Vec<Point>,
+    /// Per vertex: its corner id if a shortest path can bend there, else `NONE`.
+    bend: Vec<u32>,
+    /// Per vertex `j`, for the edge `j -> j + 1`: the cell across it, or `NONE`.
+    across: Vec<u32>,
+    /// Per vertex `j`, for the edge `j -> j + 1`: the link it lies on, or `NONE`.
+    link: Vec<u32>,
+    /// Per cell: a dead end (one link, no bend corner, both ends of its link vertices
+    /// of the cell across), never worth entering unless the goal is in it.
+    dead_end: Vec<bool>,
+    /// A budget of nodes per query that only a broken mesh exhausts.
+    cap: usize,
+}
+
+impl Cells {
+    /// # Complexity
+    /// O(total cell vertices) plus the dead-end test, O(cell size) per one-link cell.
+    pub(crate) fn new(mesh: &Mesh<'_>) -> Self {
+        let dec = mesh.dec;
+        let total: usize = dec.cells.iter().map(|c| c.polygon.vertices().len()).sum();
+        let mut cells = Cells {
+            first: Vec::with_capacity(dec.cells.len() + 1),
+            points: Vec::with_capacity(total),
+            bend: Vec::with_capacity(total),
+            across: Vec::with_capacity(total),
+            link: Vec::with_capacity(total),
+            dead_end: Vec::with_capacity(dec.cells.len()),
+            cap: total.saturating_mul(64).clamp(1 << 16, 1 << 26),
+        };
+        let bends: Vec<bool> = (0..mesh.corners.len()).map(|id| mesh.is_bend(id)).collect();
+        for (c, cell) in dec.cells.iter().enumerate() {
+            cells.first.push(to_u32(cells.points.len()));
+            for (j, &p) in cell.polygon.vertices().iter().enumerate() {
+                cells.points.push(p);
+                cells.bend.push(match mesh.vertex_id[c][j] {
+                    Some(id) if bends[id] => to_u32(id),
+                    _ => NONE,
+                });
+                let acr = mesh.across[c][j];
+                cells.across.push(acr.map_or(NONE, |a| to_u32(a.cell)));
+                cells.link.push(acr.map_or(NONE, |a| to_u32(a.link)));
+            }
+        }
+        cells.first.push(to_u32(cells.points.len()));
+        for c in 0..dec.cells.len() {
+            let dead = cells.dead_end_test(c);
+            cells.dead_end.push(dead);
+        }
+        cells
+    }
+
+    fn range(&self, c: usize) -> std::ops::Range<usize> {
+        self.first[c] as usize..self.first[c + 1] as usize
+    }
+
+    /// Whether cell `c` is a dead end: exactly one link edge, no bend corner, and both
+    /// ends of the link edge vertices of the cell across (so whoever sees them sees them
+    /// from there).
+    fn dead_end_test(&self, c: usize) -> bool {
+        let r = self.range(c);
+        if r.clone().any(|k| self.bend[k] != NONE) {
+            return false;
+        }
+        let mut links = r.clone().filter(|&k| self.across[k] != NONE);
+        let (Some(k), None) = (links.next(), links.next()) else {
+            return false;
+        };
+        let next = if k + 1 == r.end { r.start } else { k + 1 };
+        let other = self.range(self.across[k] as usize);
+        let (a, b) = (self.points[k], self.points[next]);
+        let has = |p: Point| other.clone().any(|o| self.points[o] == p);
+        has(a) && has(b)
+    }
+}
+
+fn to_u32(x: usize) -> u32 {
+    u32::try_from(x).unwrap_or(NONE)
+}
+
+/// A root: where a path piece starts, the corner there (`NONE` for the start) and the
+/// length from the start.
+#[derive(Clone, Copy, Debug)]
+struct Root {
+    at: Point,
+    corner: u32,
+    g: f64,
+}
+
+/// A search node: the view from a root into a cell.
+#[derive(Clone, Copy, Debug)]
+struct Node {
+    /// The cell the cone is in.
+    cell: u32,
+    /// The link the cone entered by (`NONE` at a root).
+    link: u32,
+    /// The node this one came from (`NONE` for the start's).
+    parent: u32,
+    /// Index into the roots.
+    root: u32,
+    /// Right and left bounds from the root; `None` for the whole cell.
+    cone: Option<(Ray, Ray)>,
+    /// Whether the bounds are a corner's tangent wedge (may be far from the cell).
+    wedge: bool,
+}
+
+/// An open-list entry: smallest `f` first, then a goal before a node, then the oldest.
+#[derive(Clone, Copy, Debug)]
+struct Open {
+    f: f64,
+    node: u32,
+    goal: bool,
+}
+
+impl PartialEq for Open {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+impl Eq for Open {}
+impl PartialOrd for Open {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for Open {
+    fn cmp(&self, other: &Self) -> Ordering {
+        other
+            .f
+            .total_cmp(&self.f)
+            .then_with(|| self.goal.cmp(&other.goal))
+            .then_with(|| other.node.cmp(&self.node))
+    }
+}
+
+/// The per-query arrays, kept between queries.
+#[derive(Debug, Default)]
+pub(crate) struct Scratch {
+    nodes: Vec<Node>,
+    roots: Vec<Root>,
+    open: BinaryHeap<Open>,
+    /// Per corner: the shortest g it was reached by in this query.
+    best: Vec<f64>,
+    /// The corners whose `best` was set.
+    touched: Vec<u32>,
+    /// Per cell: whether it holds the goal.
+    goal_cell: Vec<bool>,
+    /// Successors of the node being expanded: (f, node).
+    batch: Vec<(f64, Node)>,
+}
+
+/// The result of a search: the path's points (start, bends, goal) and the chain of nodes
+/// behind it, from the start's to the goal's, as (cell, entry link, corner bent at).
+pub(crate) struct Found {
+    pub points: Vec<Point>,
+    /// Per node of the chain: its cell, the link it entered by (`None` at a root) and,
+    /// at a bend, the corner.
+    pub chain: Vec<(usize, Option<usize>, Option<usize>)>,
+}
+
+/// The shortest path from `start` (in `start_cells`) to `goal` (in `goal_cells`).
+///
+/// # Errors
+/// [`PlanError::Unreachable`]; [`DecompositionError::RunawayExpansion`] when the nodes
+/// exceed a budget only overlapping or non-convex cells reach.
+///
+/// # Complexity
+/// Each expansion costs O(size of the cell); the search expands the nodes whose f is
+/// below the optimum, each root (corner) once per improvement of its g, with O(log N)
+/// per open-list operation. Worst case exponential in theory as for Polyanya (a cone
+/// tree per root); in practice it touches the cells near the optimal path only.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn search(
+    mesh: &Mesh<'_>,
+    cells: &Cells,
+    scratch: &mut Scratch,
+    start: Point,
+    start_cells: &[usize],
+    goal: Point,
+    goal_cells: &[usize],
+) -> Result<Found, PlanError> {
+    let s = scratch;
+    s.nodes.clear();
+    s.roots.clear();
+    s.open.clear();
+    if s.best.len() != mesh.corners.len() {
+        s.best = vec![f64::INFINITY; mesh.corners.len()];
+    }
+    if s.goal_cell.len() != cells.dead_end.len() {
+        s.goal_cell = vec![false; cells.dead_end.len()];
+    }
+    for &c in goal_cells {
+        s.goal_cell[c] = true;
+    }
+    let found = run(mesh, cells, s, start, start_cells, goal);
+    for &c in goal_cells {
+        s.goal_cell[c] = false;
+    }
+    for &id in &s.touched {
+        s.best[id as usize] = f64::INFINITY;
+    }
+    s.touched.clear();
+    let node = found?;
+    let mut chain = Vec::new();
+    let mut points = vec![goal];
+    let mut at = node;
+    let mut root = NONE;
+    while at != NONE {
+        let n = s.nodes[at as usize];
+        let r = s.roots[n.root as usize];
+        if n.root != root {
+            points.push(r.at);
+            root = n.root;
+        }
+        let corner = (n.link == NONE && r.corner != NONE).then_some(r.corner as usize);
+        chain.push((
+            n.cell as usize,
+            (n.link != NONE).then_some(n.link as usize),
+            corner,
+        ));
+        at = n.parent;
+    }
+    points.reverse();
+    chain.reverse();
+    Ok(Found { points, chain })
+}
+
+/// The search itself: the node the goal was seen from.
+fn run(
+    mesh: &Mesh<'_>,
+    cells: &Cells,
+    s: &mut Scratch,
+    start: Point,
+    start_cells: &[usize],
+    goal: Point,
+) -> Result<u32, PlanError> {
+    s.roots.push(Root {
+        at: start,
+        corner: NONE,
+        g: 0.0,
+    });
+    let h0 = dist(start, goal);
+    for &c in start_cells {
+        push(
+            s,
+            h0,
+            Node {
+                cell: to_u32(c),
+                link: NONE,
+                parent: NONE,
+                root: 0,
+                cone: None,
+                wedge: false,
+            },
+        );
+    }
+    while let Some(Open {
+        node, goal: done, ..
+    }) = s.open.pop()
+    {
+        if done {
+            return Ok(node);
+        }
+        let mut at = node;
+        loop {
+            let n = s.nodes[at as usize];
+            let root = s.roots[n.root as usize];
+            if root.corner != NONE && root.g > s.best[root.corner as usize] {
+                break;
+            }
+            expand(mesh, cells, s, at, goal);
+            if s.nodes.len() >= cells.cap {
+                return Err(DecompositionError::RunawayExpansion {
+                    from: root.at,
+                    cones: s.nodes.len(),
+                }
+                .into());
+            }
+            // A single successor from the same root: expand it at once.
+            match s.batch.as_slice() {
+                [(_, only)] if only.root == n.root => {
+                    let only = *only;
+                    s.batch.clear();
+                    s.nodes.push(only);
+                    at = to_u32(s.nodes.len() - 1);
+                }
+                _ => {
+                    let batch = std::mem::take(&mut s.batch);
+                    for &(f, child) in &batch {
+                        push(s, f, child);
+                    }
+                    s.batch = batch;
+                    s.batch.clear();
+                    break;
+                }
+            }
+        }
+    }
+    Err(PlanError::Unreachable)
+}
+
+fn push(s: &mut Scratch, f: f64, node: Node) {
+    s.nodes.push(node);
+    s.open.push(Open {
+        f,
+        node: to_u32(s.nodes.len() - 1),
+        goal: false,
+    });
+}
+
+/// Expands node `at`: the goal if in view (onto the open list), new roots at the bend
+/// corners in view (onto the open list), and the cones through the cell's links (into
+/// `s.batch`).
+fn expand(mesh: &Mesh<'_>, cells: &Cells, s: &mut Scratch, at: u32, goal: Point) {
+    let n = s.nodes[at as usize];
+    let root = s.roots[n.root as usize];
+    let q = root.at;
+    let cell = n.cell as usize;
+    let range = cells.range(cell);
+    let visible = |x: Point| match n.cone {
+        None => x != q,
+        Some(cone) => in_cone(q, cone, x),
+    };
+    if s.goal_cell[cell] && (n.cone.is_none() || visible(goal)) {
+        s.open.push(Open {
+            f: root.g + dist(q, goal),
+            node: at,
+            goal: true,
+        });
+    }
+    for k in range.clone() {
+        let id = cells.bend[k];
+        if id == NONE || id == root.corner {
+            continue;
+        }
+        let x = cells.points[k];
+        if !visible(x) {
+            continue;
+        }
+        // Arriving head-on into the obstacle: no shortest path bends here.
+        let (a, b) = mesh.neighbours(id as usize);
+        if opposite(orient(q, x, a), orient(q, x, b)) {
+            continue;
+        }
+        let g = root.g + dist(q, x);
+        let best = &mut s.best[id as usize];
+        if g >= *best {
+            continue;
+        }
+        if best.is_infinite() {
+            s.touched.push(id);
+        }
+        *best = g;
+        s.roots.push(Root {
+            at: x,
+            corner: id,
+            g,
+        });
+        let r = to_u32(s.roots.len() - 1);
+        let f = g + dist(x, goal);
+        let wedges = [(Ray::To(a), Ray::Away(b)), (Ray::Away(a), Ray::To(b))];
+        for &c in &mesh.vertex_cells[id as usize] {
+            for w in wedges {
+                push(
+                    s,
+                    f,
+                    Node {
+                        cell: to_u32(c),
+                        link: NONE,
+                        parent: at,
+                        root: r,
+                        cone: Some(w),
+                        wedge: true,
+                    },
+                );
+            }
+        }
+    }
+    for k in range.clone() {
+        let next_cell = cells.across[k];
+        if next_cell == NONE || cells.link[k] == n.link {
+            continue;
+        }
+        if cells.dead_end[next_cell as usize] && !s.goal_cell[next_cell as usize] {
+            continue;
+        }
+        let j = if k + 1 == range.end {
+            range.start
+        } else {
+            k + 1
+        };
+        let (a, b) = (cells.points[k], cells.points[j]);
+        let Some(cone) = clip(q, n.cone, n.wedge, a, b) else {
+            continue;
+        };
+        let f = root.g + through(q, cone, a, b, goal);
+        s.batch.push((
+            f,
+            Node {
+                cell: next_cell,
+                link: cells.link[k],
+                parent: at,
+                root: n.root,
+                cone: Some(cone),
+                wedge: false,
+            },
+        ));
+    }
+}
+
+fn opposite(a: Orientation, b: Orientation) -> bool {
+    matches!(
+        (a, b),
+        (Orientation::Left, Orientation::Right) | (Orientation::Right, Orientation::Left)
+    )
+}
+
+fn dist(a: Point, b: Point) -> f64 {
+    (a.x - b.x).hypot(a.y - b.y)
+}
+
+/// The length from `q` to `t` through the interval of edge `a -> b` that the cone
+/// `(r, l)` from `q` crosses, `t` mirrored across the edge's line when on `q`'s side
+/// (the paper's heuristic; floating point, a lower bound up to rounding).
+fn through(q: Point, (r, l): (Ray, Ray), a: Point, b: Point, t: Point) -> f64 {
+    let pr = on_edge(q, r, a, b);
+    let pl = on_edge(q, l, a, b);
+    let e = b - a;
+    let cross = |p: Point| e.x * (p.y - a.y) - e.y * (p.x - a.x);
+    let (cq, ct) = (cross(q), cross(t));
+    // q is left of a -> b; t on that side (or on the line) is mirrored to the other.
+    let t = if ct >= 0.0 && cq > 0.0 {
+        let n2 = e.x * e.x + e.y * e.y;
+        let k = 2.0 * ct / n2;
+        Point::new(t.x + k * e.y, t.y - k * e.x)
+    } else {
+        t
+    };
+    // Straight from q to t if the line crosses [pr, pl], else round the nearer end.
+    let side = |u: Point, v: Point, w: Point| (v.x - u.x) * (w.y - u.y) - (v.y - u.y) * (w.x - u.x);
+    if side(q, pr, t) >= 0.0 && side(q, pl, t) <= 0.0 {
+        dist(q, t)
+    } else {
+        (dist(q, pr) + dist(pr, t)).min(dist(q, pl) + dist(pl, t))
+    }
+}
+
+/// Where the ray `ray` from `q` meets the line of edge `a -> b`, clamped to the edge.
+fn on_edge(q: Point, ray: Ray, a: Point, b: Point) -> Point {
+    let d = match ray {
+        Ray::To(p) if p == a || p == b => return p,
+        Ray::To(p) => p - q,
+        Ray::Away(p) => q - p,
+    };
+    let e = b - a;
+    let den = d.x * e.y - d.y * e.x;
+    if den == 0.0 {
+        return a;
+    }
+    // q + t d = a + s e: s = cross(q - a, d) / cross(e, d)... solved for s.
+    let w = q - a;
+    let s = (w.x * d.y - w.y * d.x) / -den;
+    let s = s.clamp(0.0, 1.0);
+    Point::new(a.x + s * e.x, a.y + s * e.y)
+}
