@@ -46,7 +46,18 @@ fn polyanya_dir() -> Option<PathBuf> {
 }
 
 fn cases() -> Vec<Case> {
-    let real = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/data/real");
+    // Beside the clone (`/work/main`), or beside a worktree's parent; `$RCPSO_REAL_DATA`
+    // first.
+    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let real = std::env::var_os("RCPSO_REAL_DATA")
+        .map(PathBuf::from)
+        .into_iter()
+        .chain([
+            manifest.join("../../shared/data/real"),
+            manifest.join("../../../shared/data/real"),
+        ])
+        .find(|d| d.join("arena.mesh").is_file())
+        .unwrap_or_else(|| manifest.join("../../shared/data/real"));
     let mut cases = vec![Case {
         name: "arena",
         mesh: real.join("arena.mesh"),

@@ -50,6 +50,10 @@ pub(crate) struct Cells {
     /// Per cell: a dead end (one link, no bend corner, both ends of its link vertices
     /// of the cell across), never worth entering unless the goal is in it.
     dead_end: Vec<bool>,
+    /// Per corner, where its cells start in `fan` (one more entry at the end).
+    fan_first: Vec<u32>,
+    /// The cells round each corner, corner after corner: (cell, the corner's vertex).
+    fan: Vec<(u32, u32)>,
     /// A budget of nodes per query that only a broken mesh exhausts.
     cap: usize,
 }
@@ -67,6 +71,8 @@ impl Cells {
             across: Vec::with_capacity(total),
             link: Vec::with_capacity(total),
             dead_end: Vec::with_capacity(dec.cells.len()),
+            fan_first: Vec::with_capacity(mesh.corners.len() + 1),
+            fan: Vec::new(),
             cap: total.saturating_mul(64).clamp(1 << 16, 1 << 26),
         };
         let bends: Vec<bool> = (0..mesh.corners.len()).map(|id| mesh.is_bend(id)).collect();
@@ -84,6 +90,16 @@ impl Cells {
             }
         }
         cells.first.push(to_u32(cells.points.len()));
+        for (id, around) in mesh.vertex_cells.iter().enumerate() {
+            cells.fan_first.push(to_u32(cells.fan.len()));
+            for &c in around {
+                if let Some(j) = mesh.vertex_id[c].iter().position(|&v| v == Some(id)) {
+                    let k = cells.first[c] as usize + j;
+                    cells.fan.push((to_u32(c), to_u32(k)));
+                }
+            }
+        }
+        cells.fan_first.push(to_u32(cells.fan.len()));
         for c in 0..dec.cells.len() {
             let dead = cells.dead_end_test(c);
             cells.dead_end.push(dead);
@@ -375,7 +391,8 @@ fn expand(mesh: &Mesh<'_>, cells: &Cells, s: &mut Scratch, at: u32, goal: Point)
             continue;
         }
         let x = cells.points[k];
-        if !visible(x) {
+        let g = root.g + dist(q, x);
+        if g >= s.best[id as usize] || !visible(x) {
             continue;
         }
         // Arriving head-on into the obstacle: no shortest path bends here.
@@ -383,39 +400,7 @@ fn expand(mesh: &Mesh<'_>, cells: &Cells, s: &mut Scratch, at: u32, goal: Point)
         if opposite(orient(q, x, a), orient(q, x, b)) {
             continue;
         }
-        let g = root.g + dist(q, x);
-        let best = &mut s.best[id as usize];
-        if g >= *best {
-            continue;
-        }
-        if best.is_infinite() {
-            s.touched.push(id);
-        }
-        *best = g;
-        s.roots.push(Root {
-            at: x,
-            corner: id,
-            g,
-        });
-        let r = to_u32(s.roots.len() - 1);
-        let f = g + dist(x, goal);
-        let wedges = [(Ray::To(a), Ray::Away(b)), (Ray::Away(a), Ray::To(b))];
-        for &c in &mesh.vertex_cells[id as usize] {
-            for w in wedges {
-                push(
-                    s,
-                    f,
-                    Node {
-                        cell: to_u32(c),
-                        link: NONE,
-                        parent: at,
-                        root: r,
-                        cone: Some(w),
-                        wedge: true,
-                    },
-                );
-            }
-        }
+        bend(cells, s, at, id, x, (a, b), g, goal);
     }
     for k in range.clone() {
         let next_cell = cells.across[k];
@@ -449,6 +434,78 @@ fn expand(mesh: &Mesh<'_>, cells: &Cells, s: &mut Scratch, at: u32, goal: Point)
     }
 }
 
+/// A new root at bend corner `id` (at `x`, ring neighbours `(a, b)`), reached by `g`
+/// from node `at`: its tangent wedges in each cell round it, each cut to the cell's
+/// angle at the corner (a plain cone then), onto the open list.
+#[allow(clippy::too_many_arguments)]
+fn bend(
+    cells: &Cells,
+    s: &mut Scratch,
+    at: u32,
+    id: u32,
+    x: Point,
+    (a, b): (Point, Point),
+    g: f64,
+    goal: Point,
+) {
+    let best = &mut s.best[id as usize];
+    if best.is_infinite() {
+        s.touched.push(id);
+    }
+    *best = g;
+    s.roots.push(Root {
+        at: x,
+        corner: id,
+        g,
+    });
+    let r = to_u32(s.roots.len() - 1);
+    let f = g + dist(x, goal);
+    let wedges = [(Ray::To(a), Ray::Away(b)), (Ray::Away(a), Ray::To(b))];
+    let fan = cells.fan_first[id as usize] as usize..cells.fan_first[id as usize + 1] as usize;
+    for &(c, k) in &cells.fan[fan] {
+        if cells.dead_end[c as usize] && !s.goal_cell[c as usize] {
+            continue;
+        }
+        let range = cells.range(c as usize);
+        let k = k as usize;
+        let next = if k + 1 == range.end {
+            range.start
+        } else {
+            k + 1
+        };
+        let previous = if k == range.start {
+            range.end - 1
+        } else {
+            k - 1
+        };
+        let (w, u) = (cells.points[next], cells.points[previous]);
+        let flat = orient(w, x, u) != Orientation::Right;
+        for wedge in wedges {
+            let (cone, wedge) = if flat {
+                // A straight angle at the corner: the whole wedge, cut at each edge.
+                (Some(wedge), true)
+            } else {
+                match clip(x, Some(wedge), true, w, u) {
+                    Some(cone) => (Some(cone), false),
+                    None => continue,
+                }
+            };
+            push(
+                s,
+                f,
+                Node {
+                    cell: c,
+                    link: NONE,
+                    parent: at,
+                    root: r,
+                    cone,
+                    wedge,
+                },
+            );
+        }
+    }
+}
+
 fn opposite(a: Orientation, b: Orientation) -> bool {
     matches!(
         (a, b),
@@ -456,8 +513,9 @@ fn opposite(a: Orientation, b: Orientation) -> bool {
     )
 }
 
+/// The distance as the path's length adds it up (so ties break as there).
 fn dist(a: Point, b: Point) -> f64 {
-    (a.x - b.x).hypot(a.y - b.y)
+    nalgebra::distance(&a, &b)
 }
 
 /// The length from `q` to `t` through the interval of edge `a -> b` that the cone

@@ -43,7 +43,7 @@ pub(crate) fn turn(q: Point, a: Ray, b: Ray) -> Orientation {
         Ray::To(p) => (p, false),
         Ray::Away(p) => (p, true),
     };
-    let o = orient(q, pa, pb);
+    let o = orient_filtered(q, pa, pb);
     if fa != fb {
         match o {
             Orientation::Left => Orientation::Right,
@@ -52,6 +52,26 @@ pub(crate) fn turn(q: Point, a: Ray, b: Ray) -> Orientation {
         }
     } else {
         o
+    }
+}
+
+/// [`orient`], with its first stage inline: the determinant in floating point, taken
+/// when it is farther from zero than its error bound (Shewchuk's `ccwerrboundA`, the
+/// bound `orient`'s own first stage uses), else `orient` itself. The same answer as
+/// `orient` for every input, without a call in the common case.
+#[inline]
+pub(crate) fn orient_filtered(a: Point, b: Point, c: Point) -> Orientation {
+    const BOUND: f64 = (3.0 + 16.0 * f64::EPSILON / 2.0) * (f64::EPSILON / 2.0);
+    let left = (a.x - c.x) * (b.y - c.y);
+    let right = (a.y - c.y) * (b.x - c.x);
+    let det = left - right;
+    let sum = left.abs() + right.abs();
+    if det > BOUND * sum {
+        Orientation::Left
+    } else if -det > BOUND * sum {
+        Orientation::Right
+    } else {
+        orient(a, b, c)
     }
 }
 
