@@ -61,7 +61,8 @@ pub mod exact;
 pub mod global;
 mod mesh;
 pub mod network;
-mod polyanya;
+#[doc(hidden)]
+pub mod polyanya;
 mod visibility;
 
 pub use corridor::Corridor;

@@ -36,7 +36,7 @@ const NONE: u32 = u32::MAX;
 
 /// The cells in flat arrays, for the search's inner loop.
 #[derive(Debug)]
-pub(crate) struct Cells {
+pub struct Cells {
     /// Per cell, where its vertices start in `points` (one more entry at the end).
     first: Vec<u32>,
     /// The cells' vertices, counter-clockwise, cell after cell.
@@ -52,8 +52,8 @@ pub(crate) struct Cells {
     dead_end: Vec<bool>,
     /// Per corner, where its cells start in `fan` (one more entry at the end).
     fan_first: Vec<u32>,
-    /// The cells round each corner, corner after corner: (cell, the corner's vertex).
-    fan: Vec<(u32, u32)>,
+    /// The cells round each corner with their angles there, corner after corner.
+    fan: Vec<View>,
     /// A budget of nodes per query that only a broken mesh exhausts.
     cap: usize,
 }
@@ -92,10 +92,13 @@ impl Cells {
         cells.first.push(to_u32(cells.points.len()));
         for (id, around) in mesh.vertex_cells.iter().enumerate() {
             cells.fan_first.push(to_u32(cells.fan.len()));
+            if !bends[id] {
+                continue;
+            }
             for &c in around {
                 if let Some(j) = mesh.vertex_id[c].iter().position(|&v| v == Some(id)) {
                     let k = cells.first[c] as usize + j;
-                    cells.fan.push((to_u32(c), to_u32(k)));
+                    cells.push_view(c, k);
                 }
             }
         }
@@ -105,6 +108,29 @@ impl Cells {
             cells.dead_end.push(dead);
         }
         cells
+    }
+
+    /// The view from the corner at vertex `k` of cell `c` into the cell: the cell's
+    /// angle there (between the vertex's two neighbours in the cell).
+    fn push_view(&mut self, c: usize, k: usize) {
+        let range = self.range(c);
+        let next = if k + 1 == range.end {
+            range.start
+        } else {
+            k + 1
+        };
+        let previous = if k == range.start {
+            range.end - 1
+        } else {
+            k - 1
+        };
+        let (x, w, u) = (self.points[k], self.points[next], self.points[previous]);
+        self.fan.push(View {
+            cell: to_u32(c),
+            right: w,
+            left: u,
+            flat: orient(w, x, u) != Orientation::Right,
+        });
     }
 
     fn range(&self, c: usize) -> std::ops::Range<usize> {
@@ -133,6 +159,18 @@ impl Cells {
 
 fn to_u32(x: usize) -> u32 {
     u32::try_from(x).unwrap_or(NONE)
+}
+
+/// A cell round a corner and its angle there.
+#[derive(Clone, Copy, Debug)]
+struct View {
+    cell: u32,
+    /// The corner's next and previous vertex in the cell: the angle runs
+    /// counter-clockwise from the one to the other.
+    right: Point,
+    left: Point,
+    /// Whether the angle is straight (a cone is then cut at each edge as it is pushed).
+    flat: bool,
 }
 
 /// A root: where a path piece starts, the corner there (`NONE` for the start) and the
@@ -192,7 +230,7 @@ impl Ord for Open {
 
 /// The per-query arrays, kept between queries.
 #[derive(Debug, Default)]
-pub(crate) struct Scratch {
+pub struct Scratch {
     nodes: Vec<Node>,
     roots: Vec<Root>,
     open: BinaryHeap<Open>,
@@ -208,7 +246,7 @@ pub(crate) struct Scratch {
 
 /// The result of a search: the path's points (start, bends, goal) and the chain of nodes
 /// behind it, from the start's to the goal's, as (cell, entry link, corner bent at).
-pub(crate) struct Found {
+pub struct Found {
     pub points: Vec<Point>,
     /// Per node of the chain: its cell, the link it entered by (`None` at a root) and,
     /// at a bend, the corner.
@@ -227,7 +265,7 @@ pub(crate) struct Found {
 /// per open-list operation. Worst case exponential in theory as for Polyanya (a cone
 /// tree per root); in practice it touches the cells near the optimal path only.
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn search(
+pub fn search(
     mesh: &Mesh<'_>,
     cells: &Cells,
     scratch: &mut Scratch,
@@ -357,6 +395,7 @@ fn run(
 }
 
 fn push(s: &mut Scratch, f: f64, node: Node) {
+    PUSHED.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     s.nodes.push(node);
     s.open.push(Open {
         f,
@@ -368,7 +407,11 @@ fn push(s: &mut Scratch, f: f64, node: Node) {
 /// Expands node `at`: the goal if in view (onto the open list), new roots at the bend
 /// corners in view (onto the open list), and the cones through the cell's links (into
 /// `s.batch`).
+pub static EXPANDED: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+pub static BENDS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+pub static PUSHED: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 fn expand(mesh: &Mesh<'_>, cells: &Cells, s: &mut Scratch, at: u32, goal: Point) {
+    EXPANDED.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     let n = s.nodes[at as usize];
     let root = s.roots[n.root as usize];
     let q = root.at;
@@ -395,12 +438,20 @@ fn expand(mesh: &Mesh<'_>, cells: &Cells, s: &mut Scratch, at: u32, goal: Point)
         if g >= s.best[id as usize] || !visible(x) {
             continue;
         }
-        // Arriving head-on into the obstacle: no shortest path bends here.
+        // Arriving head-on into the obstacle: no shortest path bends here. Else the
+        // path goes on round the obstacle, on whichever side of the ray it is.
         let (a, b) = mesh.neighbours(id as usize);
-        if opposite(orient(q, x, a), orient(q, x, b)) {
-            continue;
-        }
-        bend(cells, s, at, id, x, (a, b), g, goal);
+        let (sa, sb) = (orient(q, x, a), orient(q, x, b));
+        let turn = match (sa, sb) {
+            (Orientation::Right, Orientation::Left) | (Orientation::Left, Orientation::Right) => {
+                continue;
+            }
+            (Orientation::Right, _) | (Orientation::Collinear, Orientation::Right) => {
+                (Ray::To(a), Ray::Away(q))
+            }
+            _ => (Ray::Away(q), Ray::To(b)),
+        };
+        bend(cells, s, at, id, x, turn, g, goal);
     }
     for k in range.clone() {
         let next_cell = cells.across[k];
@@ -434,9 +485,10 @@ fn expand(mesh: &Mesh<'_>, cells: &Cells, s: &mut Scratch, at: u32, goal: Point)
     }
 }
 
-/// A new root at bend corner `id` (at `x`, ring neighbours `(a, b)`), reached by `g`
-/// from node `at`: its tangent wedges in each cell round it, each cut to the cell's
-/// angle at the corner (a plain cone then), onto the open list.
+/// A new root at bend corner `id` (at `x`), reached by `g` from node `at` along a ray
+/// that touches the obstacle there: the view on past the corner round the obstacle
+/// (from the ray's extension to the ring edge on the obstacle's side, the paper's
+/// non-observable successors), in each cell round the corner, onto the open list.
 #[allow(clippy::too_many_arguments)]
 fn bend(
     cells: &Cells,
@@ -444,10 +496,11 @@ fn bend(
     at: u32,
     id: u32,
     x: Point,
-    (a, b): (Point, Point),
+    turn: (Ray, Ray),
     g: f64,
     goal: Point,
 ) {
+    BENDS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     let best = &mut s.best[id as usize];
     if best.is_infinite() {
         s.touched.push(id);
@@ -460,57 +513,32 @@ fn bend(
     });
     let r = to_u32(s.roots.len() - 1);
     let f = g + dist(x, goal);
-    let wedges = [(Ray::To(a), Ray::Away(b)), (Ray::Away(a), Ray::To(b))];
     let fan = cells.fan_first[id as usize] as usize..cells.fan_first[id as usize + 1] as usize;
-    for &(c, k) in &cells.fan[fan] {
-        if cells.dead_end[c as usize] && !s.goal_cell[c as usize] {
+    for view in &cells.fan[fan] {
+        if cells.dead_end[view.cell as usize] && !s.goal_cell[view.cell as usize] {
             continue;
         }
-        let range = cells.range(c as usize);
-        let k = k as usize;
-        let next = if k + 1 == range.end {
-            range.start
+        let (cone, wedge) = if view.flat {
+            (turn, true)
         } else {
-            k + 1
+            match clip(x, Some(turn), true, view.right, view.left) {
+                Some(cone) => (cone, false),
+                None => continue,
+            }
         };
-        let previous = if k == range.start {
-            range.end - 1
-        } else {
-            k - 1
-        };
-        let (w, u) = (cells.points[next], cells.points[previous]);
-        let flat = orient(w, x, u) != Orientation::Right;
-        for wedge in wedges {
-            let (cone, wedge) = if flat {
-                // A straight angle at the corner: the whole wedge, cut at each edge.
-                (Some(wedge), true)
-            } else {
-                match clip(x, Some(wedge), true, w, u) {
-                    Some(cone) => (Some(cone), false),
-                    None => continue,
-                }
-            };
-            push(
-                s,
-                f,
-                Node {
-                    cell: c,
-                    link: NONE,
-                    parent: at,
-                    root: r,
-                    cone,
-                    wedge,
-                },
-            );
-        }
+        push(
+            s,
+            f,
+            Node {
+                cell: view.cell,
+                link: NONE,
+                parent: at,
+                root: r,
+                cone: Some(cone),
+                wedge,
+            },
+        );
     }
-}
-
-fn opposite(a: Orientation, b: Orientation) -> bool {
-    matches!(
-        (a, b),
-        (Orientation::Left, Orientation::Right) | (Orientation::Right, Orientation::Left)
-    )
 }
 
 /// The distance as the path's length adds it up (so ties break as there).
