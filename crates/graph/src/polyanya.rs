@@ -40,13 +40,7 @@ pub struct Cells {
     /// Per cell, where its vertices start in `points` (one more entry at the end).
     first: Vec<u32>,
     /// The cells' vertices, counter-clockwise, cell after cell.
-    points: Vec<Point>,
-    /// Per vertex: its corner id if a shortest path can bend there, else `NONE`.
-    bend: Vec<u32>,
-    /// Per vertex `j`, for the edge `j -> j + 1`: the cell across it, or `NONE`.
-    across: Vec<u32>,
-    /// Per vertex `j`, for the edge `j -> j + 1`: the link it lies on, or `NONE`.
-    link: Vec<u32>,
+    vertices: Vec<Vertex>,
     /// Per cell: a dead end (one link, no bend corner, both ends of its link vertices
     /// of the cell across), never worth entering unless the goal is in it.
     dead_end: Vec<bool>,
@@ -66,10 +60,7 @@ impl Cells {
         let total: usize = dec.cells.iter().map(|c| c.polygon.vertices().len()).sum();
         let mut cells = Cells {
             first: Vec::with_capacity(dec.cells.len() + 1),
-            points: Vec::with_capacity(total),
-            bend: Vec::with_capacity(total),
-            across: Vec::with_capacity(total),
-            link: Vec::with_capacity(total),
+            vertices: Vec::with_capacity(total),
             dead_end: Vec::with_capacity(dec.cells.len()),
             fan_first: Vec::with_capacity(mesh.corners.len() + 1),
             fan: Vec::new(),
@@ -77,19 +68,29 @@ impl Cells {
         };
         let bends: Vec<bool> = (0..mesh.corners.len()).map(|id| mesh.is_bend(id)).collect();
         for (c, cell) in dec.cells.iter().enumerate() {
-            cells.first.push(to_u32(cells.points.len()));
+            cells.first.push(to_u32(cells.vertices.len()));
             for (j, &p) in cell.polygon.vertices().iter().enumerate() {
-                cells.points.push(p);
-                cells.bend.push(match mesh.vertex_id[c][j] {
-                    Some(id) if bends[id] => to_u32(id),
-                    _ => NONE,
-                });
                 let acr = mesh.across[c][j];
-                cells.across.push(acr.map_or(NONE, |a| to_u32(a.cell)));
-                cells.link.push(acr.map_or(NONE, |a| to_u32(a.link)));
+                cells.vertices.push(Vertex {
+                    at: p,
+                    bend: match mesh.vertex_id[c][j] {
+                        Some(id) if bends[id] => to_u32(id),
+                        _ => NONE,
+                    },
+                    across: acr.map_or(NONE, |a| to_u32(a.cell)),
+                    link: acr.map_or(NONE, |a| to_u32(a.link)),
+                    dead: false,
+                });
             }
         }
-        cells.first.push(to_u32(cells.points.len()));
+        cells.first.push(to_u32(cells.vertices.len()));
+        for c in 0..dec.cells.len() {
+            let dead = cells.dead_end_test(c);
+            cells.dead_end.push(dead);
+        }
+        for v in &mut cells.vertices {
+            v.dead = v.across != NONE && cells.dead_end[v.across as usize];
+        }
         for (id, around) in mesh.vertex_cells.iter().enumerate() {
             cells.fan_first.push(to_u32(cells.fan.len()));
             if !bends[id] {
@@ -103,10 +104,6 @@ impl Cells {
             }
         }
         cells.fan_first.push(to_u32(cells.fan.len()));
-        for c in 0..dec.cells.len() {
-            let dead = cells.dead_end_test(c);
-            cells.dead_end.push(dead);
-        }
         cells
     }
 
@@ -124,12 +121,14 @@ impl Cells {
         } else {
             k - 1
         };
-        let (x, w, u) = (self.points[k], self.points[next], self.points[previous]);
+        let v = &self.vertices;
+        let (x, w, u) = (v[k].at, v[next].at, v[previous].at);
         self.fan.push(View {
             cell: to_u32(c),
             right: w,
             left: u,
             flat: orient(w, x, u) != Orientation::Right,
+            dead: self.dead_end[c],
         });
     }
 
@@ -142,23 +141,38 @@ impl Cells {
     /// from there).
     fn dead_end_test(&self, c: usize) -> bool {
         let r = self.range(c);
-        if r.clone().any(|k| self.bend[k] != NONE) {
+        let v = &self.vertices;
+        if r.clone().any(|k| v[k].bend != NONE) {
             return false;
         }
-        let mut links = r.clone().filter(|&k| self.across[k] != NONE);
+        let mut links = r.clone().filter(|&k| v[k].across != NONE);
         let (Some(k), None) = (links.next(), links.next()) else {
             return false;
         };
         let next = if k + 1 == r.end { r.start } else { k + 1 };
-        let other = self.range(self.across[k] as usize);
-        let (a, b) = (self.points[k], self.points[next]);
-        let has = |p: Point| other.clone().any(|o| self.points[o] == p);
+        let other = self.range(v[k].across as usize);
+        let (a, b) = (v[k].at, v[next].at);
+        let has = |p: Point| other.clone().any(|o| v[o].at == p);
         has(a) && has(b)
     }
 }
 
 fn to_u32(x: usize) -> u32 {
     u32::try_from(x).unwrap_or(NONE)
+}
+
+/// A vertex of a cell, with the cell's edge from it to the next vertex.
+#[derive(Clone, Copy, Debug)]
+struct Vertex {
+    at: Point,
+    /// Its corner id if a shortest path can bend there, else `NONE`.
+    bend: u32,
+    /// The cell across the edge, or `NONE`.
+    across: u32,
+    /// The link the edge lies on, or `NONE`.
+    link: u32,
+    /// Whether the cell across is a dead end.
+    dead: bool,
 }
 
 /// A cell round a corner and its angle there.
@@ -171,6 +185,8 @@ struct View {
     left: Point,
     /// Whether the angle is straight (a cone is then cut at each edge as it is pushed).
     flat: bool,
+    /// Whether the cell is a dead end.
+    dead: bool,
 }
 
 /// A root: where a path piece starts, the corner there (`NONE` for the start) and the
@@ -429,36 +445,18 @@ fn expand(mesh: &Mesh<'_>, cells: &Cells, s: &mut Scratch, at: u32, goal: Point)
         });
     }
     for k in range.clone() {
-        let id = cells.bend[k];
-        if id == NONE || id == root.corner {
-            continue;
-        }
-        let x = cells.points[k];
-        let g = root.g + dist(q, x);
-        if g >= s.best[id as usize] || !visible(x) {
-            continue;
-        }
-        // Arriving head-on into the obstacle: no shortest path bends here. Else the
-        // path goes on round the obstacle, on whichever side of the ray it is.
-        let (a, b) = mesh.neighbours(id as usize);
-        let (sa, sb) = (orient(q, x, a), orient(q, x, b));
-        let turn = match (sa, sb) {
-            (Orientation::Right, Orientation::Left) | (Orientation::Left, Orientation::Right) => {
-                continue;
+        let v = cells.vertices[k];
+        let id = v.bend;
+        if id != NONE && id != root.corner {
+            let x = v.at;
+            let g = root.g + dist(q, x);
+            if g < s.best[id as usize] && visible(x) {
+                if let Some(turn) = round(mesh, id, q, x) {
+                    bend(cells, s, at, id, x, turn, g, goal);
+                }
             }
-            (Orientation::Right, _) | (Orientation::Collinear, Orientation::Right) => {
-                (Ray::To(a), Ray::Away(q))
-            }
-            _ => (Ray::Away(q), Ray::To(b)),
-        };
-        bend(cells, s, at, id, x, turn, g, goal);
-    }
-    for k in range.clone() {
-        let next_cell = cells.across[k];
-        if next_cell == NONE || cells.link[k] == n.link {
-            continue;
         }
-        if cells.dead_end[next_cell as usize] && !s.goal_cell[next_cell as usize] {
+        if v.across == NONE || v.link == n.link || (v.dead && !s.goal_cell[v.across as usize]) {
             continue;
         }
         let j = if k + 1 == range.end {
@@ -466,7 +464,7 @@ fn expand(mesh: &Mesh<'_>, cells: &Cells, s: &mut Scratch, at: u32, goal: Point)
         } else {
             k + 1
         };
-        let (a, b) = (cells.points[k], cells.points[j]);
+        let (a, b) = (v.at, cells.vertices[j].at);
         let Some(cone) = clip(q, n.cone, n.wedge, a, b) else {
             continue;
         };
@@ -474,14 +472,29 @@ fn expand(mesh: &Mesh<'_>, cells: &Cells, s: &mut Scratch, at: u32, goal: Point)
         s.batch.push((
             f,
             Node {
-                cell: next_cell,
-                link: cells.link[k],
+                cell: v.across,
+                link: v.link,
                 parent: at,
                 root: n.root,
                 cone: Some(cone),
                 wedge: false,
             },
         ));
+    }
+}
+
+/// The view on past bend corner `id` (at `x`) for a ray from `q` that touches the
+/// obstacle there: from the ray's extension round to the ring edge on the obstacle's
+/// side; `None` when the ray runs head-on into the obstacle (no shortest path bends
+/// there then).
+fn round(mesh: &Mesh<'_>, id: u32, q: Point, x: Point) -> Option<(Ray, Ray)> {
+    let (a, b) = mesh.neighbours(id as usize);
+    match (orient(q, x, a), orient(q, x, b)) {
+        (Orientation::Right, Orientation::Left) | (Orientation::Left, Orientation::Right) => None,
+        (Orientation::Right, _) | (Orientation::Collinear, Orientation::Right) => {
+            Some((Ray::To(a), Ray::Away(q)))
+        }
+        _ => Some((Ray::Away(q), Ray::To(b))),
     }
 }
 
@@ -515,7 +528,7 @@ fn bend(
     let f = g + dist(x, goal);
     let fan = cells.fan_first[id as usize] as usize..cells.fan_first[id as usize + 1] as usize;
     for view in &cells.fan[fan] {
-        if cells.dead_end[view.cell as usize] && !s.goal_cell[view.cell as usize] {
+        if view.dead && !s.goal_cell[view.cell as usize] {
             continue;
         }
         let (cone, wedge) = if view.flat {
