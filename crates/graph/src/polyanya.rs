@@ -189,13 +189,15 @@ struct View {
     dead: bool,
 }
 
-/// A root: where a path piece starts, the corner there (`NONE` for the start) and the
-/// length from the start.
+/// A root: where a path piece starts, the corner there (`NONE` for the start), the
+/// length from the start, the node it was seen from and the view on past it.
 #[derive(Clone, Copy, Debug)]
 struct Root {
     at: Point,
     corner: u32,
     g: f64,
+    parent: u32,
+    turn: (Ray, Ray),
 }
 
 /// A search node: the view from a root into a cell.
@@ -215,12 +217,24 @@ struct Node {
     wedge: bool,
 }
 
-/// An open-list entry: smallest `f` first, then a goal before a node, then the oldest.
+/// What an open-list entry is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+enum Kind {
+    /// A node, by index.
+    Node,
+    /// A root at a bend whose views are still to be made, by root index.
+    Bend,
+    /// The goal, seen from the node of that index.
+    Goal,
+}
+
+/// An open-list entry: smallest `f` first, then the goal, a bend, a node, then the
+/// oldest.
 #[derive(Clone, Copy, Debug)]
 struct Open {
     f: f64,
-    node: u32,
-    goal: bool,
+    index: u32,
+    kind: Kind,
 }
 
 impl PartialEq for Open {
@@ -239,8 +253,8 @@ impl Ord for Open {
         other
             .f
             .total_cmp(&self.f)
-            .then_with(|| self.goal.cmp(&other.goal))
-            .then_with(|| other.node.cmp(&self.node))
+            .then_with(|| self.kind.cmp(&other.kind))
+            .then_with(|| other.index.cmp(&self.index))
     }
 }
 
@@ -258,6 +272,8 @@ pub struct Scratch {
     goal_cell: Vec<bool>,
     /// Successors of the node being expanded: (f, node).
     batch: Vec<(f64, Node)>,
+    /// Nodes to expand now (a bend's views).
+    stack: Vec<u32>,
 }
 
 /// The result of a search: the path's points (start, bends, goal) and the chain of nodes
@@ -349,6 +365,8 @@ fn run(
         at: start,
         corner: NONE,
         g: 0.0,
+        parent: NONE,
+        turn: (Ray::To(start), Ray::To(start)),
     });
     let h0 = dist(start, goal);
     for &c in start_cells {
@@ -365,14 +383,41 @@ fn run(
             },
         );
     }
-    while let Some(Open {
-        node, goal: done, ..
-    }) = s.open.pop()
-    {
-        if done {
-            return Ok(node);
+    let mut stack = std::mem::take(&mut s.stack);
+    let found = loop {
+        let Some(Open { index, kind, .. }) = s.open.pop() else {
+            break Err(PlanError::Unreachable);
+        };
+        stack.clear();
+        match kind {
+            Kind::Goal => break Ok(index),
+            Kind::Node => stack.push(index),
+            Kind::Bend => {
+                let first = s.nodes.len();
+                views(cells, s, index);
+                stack.extend((first..s.nodes.len()).rev().map(to_u32));
+            }
         }
-        let mut at = node;
+        if let Err(e) = expand_all(mesh, cells, s, &mut stack, goal) {
+            break Err(e);
+        }
+    };
+    s.stack = stack;
+    found
+}
+
+/// Expands the nodes on `stack`, and at once every single successor from the same root.
+///
+/// # Errors
+/// [`DecompositionError::RunawayExpansion`] past the node budget.
+fn expand_all(
+    mesh: &Mesh<'_>,
+    cells: &Cells,
+    s: &mut Scratch,
+    stack: &mut Vec<u32>,
+    goal: Point,
+) -> Result<(), PlanError> {
+    while let Some(mut at) = stack.pop() {
         loop {
             let n = s.nodes[at as usize];
             let root = s.roots[n.root as usize];
@@ -407,7 +452,7 @@ fn run(
             }
         }
     }
-    Err(PlanError::Unreachable)
+    Ok(())
 }
 
 fn push(s: &mut Scratch, f: f64, node: Node) {
@@ -415,8 +460,8 @@ fn push(s: &mut Scratch, f: f64, node: Node) {
     s.nodes.push(node);
     s.open.push(Open {
         f,
-        node: to_u32(s.nodes.len() - 1),
-        goal: false,
+        index: to_u32(s.nodes.len() - 1),
+        kind: Kind::Node,
     });
 }
 
@@ -440,8 +485,8 @@ fn expand(mesh: &Mesh<'_>, cells: &Cells, s: &mut Scratch, at: u32, goal: Point)
     if s.goal_cell[cell] && (n.cone.is_none() || visible(goal)) {
         s.open.push(Open {
             f: root.g + dist(q, goal),
-            node: at,
-            goal: true,
+            index: at,
+            kind: Kind::Goal,
         });
     }
     for k in range.clone() {
@@ -452,7 +497,7 @@ fn expand(mesh: &Mesh<'_>, cells: &Cells, s: &mut Scratch, at: u32, goal: Point)
             let g = root.g + dist(q, x);
             if g < s.best[id as usize] && visible(x) {
                 if let Some(turn) = round(mesh, id, q, x) {
-                    bend(cells, s, at, id, x, turn, g, goal);
+                    bend(s, at, id, x, turn, g, goal);
                 }
             }
         }
@@ -499,20 +544,9 @@ fn round(mesh: &Mesh<'_>, id: u32, q: Point, x: Point) -> Option<(Ray, Ray)> {
 }
 
 /// A new root at bend corner `id` (at `x`), reached by `g` from node `at` along a ray
-/// that touches the obstacle there: the view on past the corner round the obstacle
-/// (from the ray's extension to the ring edge on the obstacle's side, the paper's
-/// non-observable successors), in each cell round the corner, onto the open list.
-#[allow(clippy::too_many_arguments)]
-fn bend(
-    cells: &Cells,
-    s: &mut Scratch,
-    at: u32,
-    id: u32,
-    x: Point,
-    turn: (Ray, Ray),
-    g: f64,
-    goal: Point,
-) {
+/// that touches the obstacle there, onto the open list; its views ([`views`]) are made
+/// when it comes off it, if no shorter g reached the corner meanwhile.
+fn bend(s: &mut Scratch, at: u32, id: u32, x: Point, turn: (Ray, Ray), g: f64, goal: Point) {
     BENDS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     let best = &mut s.best[id as usize];
     if best.is_infinite() {
@@ -523,34 +557,48 @@ fn bend(
         at: x,
         corner: id,
         g,
+        parent: at,
+        turn,
     });
-    let r = to_u32(s.roots.len() - 1);
-    let f = g + dist(x, goal);
-    let fan = cells.fan_first[id as usize] as usize..cells.fan_first[id as usize + 1] as usize;
+    s.open.push(Open {
+        f: g + dist(x, goal),
+        index: to_u32(s.roots.len() - 1),
+        kind: Kind::Bend,
+    });
+}
+
+/// The nodes of root `r` at a bend: the view on past the corner round the obstacle
+/// (from the arriving ray's extension to the ring edge on the obstacle's side, the
+/// paper's non-observable successors), in each cell round the corner, cut to the cell's
+/// angle there; none if the root is stale.
+fn views(cells: &Cells, s: &mut Scratch, r: u32) {
+    let root = s.roots[r as usize];
+    let id = root.corner as usize;
+    if root.g > s.best[id] {
+        return;
+    }
+    let fan = cells.fan_first[id] as usize..cells.fan_first[id + 1] as usize;
     for view in &cells.fan[fan] {
         if view.dead && !s.goal_cell[view.cell as usize] {
             continue;
         }
         let (cone, wedge) = if view.flat {
-            (turn, true)
+            (root.turn, true)
         } else {
-            match clip(x, Some(turn), true, view.right, view.left) {
+            match clip(root.at, Some(root.turn), true, view.right, view.left) {
                 Some(cone) => (cone, false),
                 None => continue,
             }
         };
-        push(
-            s,
-            f,
-            Node {
-                cell: view.cell,
-                link: NONE,
-                parent: at,
-                root: r,
-                cone: Some(cone),
-                wedge,
-            },
-        );
+        PUSHED.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        s.nodes.push(Node {
+            cell: view.cell,
+            link: NONE,
+            parent: root.parent,
+            root: r,
+            cone: Some(cone),
+            wedge,
+        });
     }
 }
 
