@@ -80,6 +80,7 @@ impl Cells {
                     across: acr.map_or(NONE, |a| to_u32(a.cell)),
                     link: acr.map_or(NONE, |a| to_u32(a.link)),
                     dead: false,
+                    shared: false,
                 });
             }
         }
@@ -88,8 +89,13 @@ impl Cells {
             let dead = cells.dead_end_test(c);
             cells.dead_end.push(dead);
         }
-        for v in &mut cells.vertices {
-            v.dead = v.across != NONE && cells.dead_end[v.across as usize];
+        for c in 0..dec.cells.len() {
+            for k in cells.range(c) {
+                let shared = cells.shared_ends(c, k);
+                let v = &mut cells.vertices[k];
+                v.dead = v.across != NONE && cells.dead_end[v.across as usize];
+                v.shared = shared;
+            }
         }
         for (id, around) in mesh.vertex_cells.iter().enumerate() {
             cells.fan_first.push(to_u32(cells.fan.len()));
@@ -149,11 +155,20 @@ impl Cells {
         let (Some(k), None) = (links.next(), links.next()) else {
             return false;
         };
+        self.shared_ends(c, k)
+    }
+
+    /// Whether both ends of edge `k` of cell `c` are vertices of the cell across it.
+    fn shared_ends(&self, c: usize, k: usize) -> bool {
+        let v = &self.vertices;
+        if v[k].across == NONE {
+            return false;
+        }
+        let r = self.range(c);
         let next = if k + 1 == r.end { r.start } else { k + 1 };
         let other = self.range(v[k].across as usize);
-        let (a, b) = (v[k].at, v[next].at);
         let has = |p: Point| other.clone().any(|o| v[o].at == p);
-        has(a) && has(b)
+        has(v[k].at) && has(v[next].at)
     }
 }
 
@@ -173,6 +188,9 @@ struct Vertex {
     link: u32,
     /// Whether the cell across is a dead end.
     dead: bool,
+    /// Whether both ends of the edge are vertices of the cell across too (so a cone
+    /// coming in across it had them in view already).
+    shared: bool,
 }
 
 /// A cell round a corner and its angle there.
@@ -489,10 +507,20 @@ fn expand(mesh: &Mesh<'_>, cells: &Cells, s: &mut Scratch, at: u32, goal: Point)
             kind: Kind::Goal,
         });
     }
+    let entered = |k: usize| {
+        let v = cells.vertices[k];
+        n.link != NONE && v.link == n.link && v.shared
+    };
     for k in range.clone() {
         let v = cells.vertices[k];
         let id = v.bend;
-        if id != NONE && id != root.corner {
+        let previous = if k == range.start {
+            range.end - 1
+        } else {
+            k - 1
+        };
+        // The ends of the link the cone came in by were in the parent's view already.
+        if id != NONE && id != root.corner && !entered(k) && !entered(previous) {
             let x = v.at;
             let g = root.g + dist(q, x);
             if g < s.best[id as usize] && visible(x) {
