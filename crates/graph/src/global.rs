@@ -20,7 +20,7 @@ use crate::corridor::Corridor;
 use crate::error::{DecompositionError, PlanError};
 use crate::mesh::Mesh;
 use crate::network::check_finite;
-use crate::polyanya::{Cells, Scratch, search};
+use crate::polyanya::{Cells, Scratch, push_link, search};
 use crate::visibility::{Expander, Node, Nodes};
 
 /// The shortest collision-free path and the corridor of free links it crosses.
@@ -130,45 +130,21 @@ impl<'d> Navigator<'d> {
     /// O(links) plus the fans at the bends.
     pub fn shortest_path(&self, start: Point, goal: Point) -> Result<GlobalPath, PlanError> {
         check_finite(start, goal)?;
-        let mesh = &self.mesh;
-        let start_cells = mesh.cells_containing(start);
-        if start_cells.is_empty() {
-            return Err(PlanError::StartNotFree(start));
-        }
-        let goal_cells = mesh.cells_containing(goal);
-        if goal_cells.is_empty() {
-            return Err(PlanError::GoalNotFree(goal));
-        }
         let mut own = None;
         let mut guard = self.scratch.try_lock().ok();
         let scratch = match guard.as_deref_mut() {
             Some(s) => s,
             None => own.insert(Scratch::default()),
         };
-        let found = search(
-            mesh,
-            &self.cells,
-            scratch,
-            start,
-            &start_cells,
-            goal,
-            &goal_cells,
-        )?;
+        let found = search(&self.mesh, &self.cells, scratch, start, goal)?;
         drop(guard);
-        let mut links: Vec<usize> = Vec::new();
-        let mut previous: Option<usize> = None;
-        for &(cell, link, corner) in &found.chain {
-            if let Some(l) = link {
-                push_link(&mut links, l);
-            }
-            if let (Some(id), Some(from)) = (corner, previous) {
-                for l in mesh.fan(id, from, cell).unwrap_or_default() {
-                    push_link(&mut links, l);
-                }
-            }
-            previous = Some(cell);
-        }
-        Ok(assemble(mesh.dec, start, goal, found.points, links))
+        Ok(assemble(
+            self.mesh.dec,
+            start,
+            goal,
+            found.points,
+            found.links,
+        ))
     }
 }
 
@@ -197,16 +173,6 @@ fn assemble(
         points,
         links,
         corridor,
-    }
-}
-
-/// Appends link `l` to a corridor's links, or takes it off again when the path comes
-/// straight back across it.
-fn push_link(links: &mut Vec<usize>, l: usize) {
-    if links.last() == Some(&l) {
-        links.pop();
-    } else {
-        links.push(l);
     }
 }
 

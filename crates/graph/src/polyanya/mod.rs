@@ -32,180 +32,10 @@ use crate::error::{DecompositionError, PlanError};
 use crate::mesh::Mesh;
 use crate::visibility::{Ray, clip, in_cone};
 
-const NONE: u32 = u32::MAX;
+mod cells;
 
-/// The cells in flat arrays, for the search's inner loop.
-#[derive(Debug)]
-pub struct Cells {
-    /// Per cell, where its vertices start in `points` (one more entry at the end).
-    first: Vec<u32>,
-    /// The cells' vertices, counter-clockwise, cell after cell.
-    vertices: Vec<Vertex>,
-    /// Per cell: a dead end (one link, no bend corner, both ends of its link vertices
-    /// of the cell across), never worth entering unless the goal is in it.
-    dead_end: Vec<bool>,
-    /// Per corner, where its cells start in `fan` (one more entry at the end).
-    fan_first: Vec<u32>,
-    /// The cells round each corner with their angles there, corner after corner.
-    fan: Vec<View>,
-    /// A budget of nodes per query that only a broken mesh exhausts.
-    cap: usize,
-}
-
-impl Cells {
-    /// # Complexity
-    /// O(total cell vertices) plus the dead-end test, O(cell size) per one-link cell.
-    pub(crate) fn new(mesh: &Mesh<'_>) -> Self {
-        let dec = mesh.dec;
-        let total: usize = dec.cells.iter().map(|c| c.polygon.vertices().len()).sum();
-        let mut cells = Cells {
-            first: Vec::with_capacity(dec.cells.len() + 1),
-            vertices: Vec::with_capacity(total),
-            dead_end: Vec::with_capacity(dec.cells.len()),
-            fan_first: Vec::with_capacity(mesh.corners.len() + 1),
-            fan: Vec::new(),
-            cap: total.saturating_mul(64).clamp(1 << 16, 1 << 26),
-        };
-        let bends: Vec<bool> = (0..mesh.corners.len()).map(|id| mesh.is_bend(id)).collect();
-        for (c, cell) in dec.cells.iter().enumerate() {
-            cells.first.push(to_u32(cells.vertices.len()));
-            for (j, &p) in cell.polygon.vertices().iter().enumerate() {
-                let acr = mesh.across[c][j];
-                cells.vertices.push(Vertex {
-                    at: p,
-                    bend: match mesh.vertex_id[c][j] {
-                        Some(id) if bends[id] => to_u32(id),
-                        _ => NONE,
-                    },
-                    across: acr.map_or(NONE, |a| to_u32(a.cell)),
-                    link: acr.map_or(NONE, |a| to_u32(a.link)),
-                    dead: false,
-                    shared: false,
-                });
-            }
-        }
-        cells.first.push(to_u32(cells.vertices.len()));
-        for c in 0..dec.cells.len() {
-            let dead = cells.dead_end_test(c);
-            cells.dead_end.push(dead);
-        }
-        for c in 0..dec.cells.len() {
-            for k in cells.range(c) {
-                let shared = cells.shared_ends(c, k);
-                let v = &mut cells.vertices[k];
-                v.dead = v.across != NONE && cells.dead_end[v.across as usize];
-                v.shared = shared;
-            }
-        }
-        for (id, around) in mesh.vertex_cells.iter().enumerate() {
-            cells.fan_first.push(to_u32(cells.fan.len()));
-            if !bends[id] {
-                continue;
-            }
-            for &c in around {
-                if let Some(j) = mesh.vertex_id[c].iter().position(|&v| v == Some(id)) {
-                    let k = cells.first[c] as usize + j;
-                    cells.push_view(c, k);
-                }
-            }
-        }
-        cells.fan_first.push(to_u32(cells.fan.len()));
-        cells
-    }
-
-    /// The view from the corner at vertex `k` of cell `c` into the cell: the cell's
-    /// angle there (between the vertex's two neighbours in the cell).
-    fn push_view(&mut self, c: usize, k: usize) {
-        let range = self.range(c);
-        let next = if k + 1 == range.end {
-            range.start
-        } else {
-            k + 1
-        };
-        let previous = if k == range.start {
-            range.end - 1
-        } else {
-            k - 1
-        };
-        let v = &self.vertices;
-        let (x, w, u) = (v[k].at, v[next].at, v[previous].at);
-        self.fan.push(View {
-            cell: to_u32(c),
-            right: w,
-            left: u,
-            flat: orient(w, x, u) != Orientation::Right,
-            dead: self.dead_end[c],
-        });
-    }
-
-    fn range(&self, c: usize) -> std::ops::Range<usize> {
-        self.first[c] as usize..self.first[c + 1] as usize
-    }
-
-    /// Whether cell `c` is a dead end: exactly one link edge, no bend corner, and both
-    /// ends of the link edge vertices of the cell across (so whoever sees them sees them
-    /// from there).
-    fn dead_end_test(&self, c: usize) -> bool {
-        let r = self.range(c);
-        let v = &self.vertices;
-        if r.clone().any(|k| v[k].bend != NONE) {
-            return false;
-        }
-        let mut links = r.clone().filter(|&k| v[k].across != NONE);
-        let (Some(k), None) = (links.next(), links.next()) else {
-            return false;
-        };
-        self.shared_ends(c, k)
-    }
-
-    /// Whether both ends of edge `k` of cell `c` are vertices of the cell across it.
-    fn shared_ends(&self, c: usize, k: usize) -> bool {
-        let v = &self.vertices;
-        if v[k].across == NONE {
-            return false;
-        }
-        let r = self.range(c);
-        let next = if k + 1 == r.end { r.start } else { k + 1 };
-        let other = self.range(v[k].across as usize);
-        let has = |p: Point| other.clone().any(|o| v[o].at == p);
-        has(v[k].at) && has(v[next].at)
-    }
-}
-
-fn to_u32(x: usize) -> u32 {
-    u32::try_from(x).unwrap_or(NONE)
-}
-
-/// A vertex of a cell, with the cell's edge from it to the next vertex.
-#[derive(Clone, Copy, Debug)]
-struct Vertex {
-    at: Point,
-    /// Its corner id if a shortest path can bend there, else `NONE`.
-    bend: u32,
-    /// The cell across the edge, or `NONE`.
-    across: u32,
-    /// The link the edge lies on, or `NONE`.
-    link: u32,
-    /// Whether the cell across is a dead end.
-    dead: bool,
-    /// Whether both ends of the edge are vertices of the cell across too (so a cone
-    /// coming in across it had them in view already).
-    shared: bool,
-}
-
-/// A cell round a corner and its angle there.
-#[derive(Clone, Copy, Debug)]
-struct View {
-    cell: u32,
-    /// The corner's next and previous vertex in the cell: the angle runs
-    /// counter-clockwise from the one to the other.
-    right: Point,
-    left: Point,
-    /// Whether the angle is straight (a cone is then cut at each edge as it is pushed).
-    flat: bool,
-    /// Whether the cell is a dead end.
-    dead: bool,
-}
+pub use cells::Cells;
+use cells::{NONE, to_u32};
 
 /// A root: where a path piece starts, the corner there (`NONE` for the start), the
 /// length from the start, the node it was seen from and the view on past it.
@@ -292,20 +122,22 @@ pub struct Scratch {
     batch: Vec<(f64, Node)>,
     /// Nodes to expand now (a bend's views).
     stack: Vec<u32>,
+    /// The cells holding the start and the goal.
+    start_cells: Vec<u32>,
+    goal_cells: Vec<u32>,
 }
 
-/// The result of a search: the path's points (start, bends, goal) and the chain of nodes
-/// behind it, from the start's to the goal's, as (cell, entry link, corner bent at).
+/// The result of a search: the path's points (start, bends, goal) and the links it
+/// crosses, in order (see [`crate::GlobalPath`]).
 pub struct Found {
     pub points: Vec<Point>,
-    /// Per node of the chain: its cell, the link it entered by (`None` at a root) and,
-    /// at a bend, the corner.
-    pub chain: Vec<(usize, Option<usize>, Option<usize>)>,
+    pub links: Vec<usize>,
 }
 
-/// The shortest path from `start` (in `start_cells`) to `goal` (in `goal_cells`).
+/// The shortest path from `start` to `goal`.
 ///
 /// # Errors
+/// [`PlanError::StartNotFree`] / [`PlanError::GoalNotFree`] for a point in no cell;
 /// [`PlanError::Unreachable`]; [`DecompositionError::RunawayExpansion`] when the nodes
 /// exceed a budget only overlapping or non-convex cells reach.
 ///
@@ -314,60 +146,91 @@ pub struct Found {
 /// below the optimum, each root (corner) once per improvement of its g, with O(log N)
 /// per open-list operation. Worst case exponential in theory as for Polyanya (a cone
 /// tree per root); in practice it touches the cells near the optimal path only.
-#[allow(clippy::too_many_arguments)]
 pub fn search(
     mesh: &Mesh<'_>,
     cells: &Cells,
     scratch: &mut Scratch,
     start: Point,
-    start_cells: &[usize],
     goal: Point,
-    goal_cells: &[usize],
 ) -> Result<Found, PlanError> {
     let s = scratch;
-    s.nodes.clear();
-    s.roots.clear();
-    s.open.clear();
-    if s.best.len() != mesh.corners.len() {
-        s.best = vec![f64::INFINITY; mesh.corners.len()];
-    }
-    if s.goal_cell.len() != cells.dead_end.len() {
-        s.goal_cell = vec![false; cells.dead_end.len()];
-    }
-    for &c in goal_cells {
-        s.goal_cell[c] = true;
-    }
-    let found = run(mesh, cells, s, start, start_cells, goal);
-    for &c in goal_cells {
-        s.goal_cell[c] = false;
-    }
-    for &id in &s.touched {
-        s.best[id as usize] = f64::INFINITY;
-    }
-    s.touched.clear();
+    let mut start_cells = std::mem::take(&mut s.start_cells);
+    let mut goal_cells = std::mem::take(&mut s.goal_cells);
+    cells.locate(start, &mut start_cells);
+    cells.locate(goal, &mut goal_cells);
+    let found = if start_cells.is_empty() {
+        Err(PlanError::StartNotFree(start))
+    } else if goal_cells.is_empty() {
+        Err(PlanError::GoalNotFree(goal))
+    } else {
+        s.nodes.clear();
+        s.roots.clear();
+        s.open.clear();
+        if s.best.len() != mesh.corners.len() {
+            s.best = vec![f64::INFINITY; mesh.corners.len()];
+        }
+        if s.goal_cell.len() != cells.dead_end.len() {
+            s.goal_cell = vec![false; cells.dead_end.len()];
+        }
+        for &c in &goal_cells {
+            s.goal_cell[c as usize] = true;
+        }
+        let found = run(mesh, cells, s, start, &start_cells, goal);
+        for &c in &goal_cells {
+            s.goal_cell[c as usize] = false;
+        }
+        for &id in &s.touched {
+            s.best[id as usize] = f64::INFINITY;
+        }
+        s.touched.clear();
+        found
+    };
+    s.start_cells = start_cells;
+    s.goal_cells = goal_cells;
     let node = found?;
-    let mut chain = Vec::new();
+    // The chain of nodes back from the goal's: the roots are the path's points, the
+    // links entered its corridor, with the fan of links round each bend between the
+    // cell the path arrives in and the one it leaves by.
     let mut points = vec![goal];
     let mut at = node;
     let mut root = NONE;
     while at != NONE {
         let n = s.nodes[at as usize];
-        let r = s.roots[n.root as usize];
         if n.root != root {
-            points.push(r.at);
+            points.push(s.roots[n.root as usize].at);
             root = n.root;
         }
-        let corner = (n.link == NONE && r.corner != NONE).then_some(r.corner as usize);
-        chain.push((
-            n.cell as usize,
-            (n.link != NONE).then_some(n.link as usize),
-            corner,
-        ));
+        s.stack.push(at);
         at = n.parent;
     }
     points.reverse();
-    chain.reverse();
-    Ok(Found { points, chain })
+    let mut links: Vec<usize> = Vec::new();
+    let mut previous: Option<usize> = None;
+    while let Some(at) = s.stack.pop() {
+        let n = s.nodes[at as usize];
+        let cell = cells.original[n.cell as usize] as usize;
+        if n.link != NONE {
+            push_link(&mut links, n.link as usize);
+        } else if let (corner, Some(from)) = (s.roots[n.root as usize].corner, previous)
+            && corner != NONE
+        {
+            for l in mesh.fan(corner as usize, from, cell).unwrap_or_default() {
+                push_link(&mut links, l);
+            }
+        }
+        previous = Some(cell);
+    }
+    Ok(Found { points, links })
+}
+
+/// Appends link `l` to a corridor's links, or takes it off again when the path comes
+/// straight back across it.
+pub(crate) fn push_link(links: &mut Vec<usize>, l: usize) {
+    if links.last() == Some(&l) {
+        links.pop();
+    } else {
+        links.push(l);
+    }
 }
 
 /// The search itself: the node the goal was seen from.
@@ -376,7 +239,7 @@ fn run(
     cells: &Cells,
     s: &mut Scratch,
     start: Point,
-    start_cells: &[usize],
+    start_cells: &[u32],
     goal: Point,
 ) -> Result<u32, PlanError> {
     s.roots.push(Root {
@@ -392,7 +255,7 @@ fn run(
             s,
             h0,
             Node {
-                cell: to_u32(c),
+                cell: c,
                 link: NONE,
                 parent: NONE,
                 root: 0,
@@ -605,8 +468,7 @@ fn views(cells: &Cells, s: &mut Scratch, r: u32) {
     if root.g > s.best[id] {
         return;
     }
-    let fan = cells.fan_first[id] as usize..cells.fan_first[id + 1] as usize;
-    for view in &cells.fan[fan] {
+    for view in cells.fan(id) {
         if view.dead && !s.goal_cell[view.cell as usize] {
             continue;
         }
