@@ -30,7 +30,7 @@ use rcpso_geometry::predicates::{Orientation, orient};
 
 use crate::error::{DecompositionError, PlanError};
 use crate::mesh::Mesh;
-use crate::visibility::{Ray, clip, in_cone};
+use crate::visibility::{Ray, clip, in_cone, orient_filtered, turn};
 
 mod cells;
 
@@ -370,6 +370,13 @@ fn expand(mesh: &Mesh<'_>, cells: &Cells, s: &mut Scratch, at: u32, goal: Point)
             kind: Kind::Goal,
         });
     }
+    if let (Some(cone), false) = (n.cone, n.wedge)
+        && range.len() <= FAST
+        && let Some(entry) = entry_edge(cells, range.clone(), n.link)
+    {
+        expand_cone(mesh, cells, s, at, cone, entry, goal);
+        return;
+    }
     let entered = |k: usize| {
         let v = cells.vertices[k];
         n.link != NONE && v.link == n.link && v.shared
@@ -404,6 +411,99 @@ fn expand(mesh: &Mesh<'_>, cells: &Cells, s: &mut Scratch, at: u32, goal: Point)
         let Some(cone) = clip(q, n.cone, n.wedge, a, b) else {
             continue;
         };
+        let f = root.g + through(q, cone, a, b, goal);
+        s.batch.push((
+            f,
+            Node {
+                cell: v.across,
+                link: v.link,
+                parent: at,
+                root: n.root,
+                cone: Some(cone),
+                wedge: false,
+            },
+        ));
+    }
+}
+
+/// The largest cell [`expand_cone`] takes.
+const FAST: usize = 32;
+
+/// The edge (its index in the cell) of the one link edge on link `link` whose both ends
+/// are vertices of the cell across, if there is exactly one.
+fn entry_edge(cells: &Cells, range: std::ops::Range<usize>, link: u32) -> Option<usize> {
+    let mut found = None;
+    for (i, v) in cells.vertices[range].iter().enumerate() {
+        if v.link == link {
+            if found.is_some() || !v.shared {
+                return None;
+            }
+            found = Some(i);
+        }
+    }
+    found
+}
+
+/// [`expand`] for a cone `(r, l)` that came in by edge `entry` of its cell (both ends
+/// shared with the cell it came from): every other vertex is placed against the two
+/// bounds once, and each edge's cut of the cone and the bend tests are read off those
+/// places (the entry's ends lie within the bounds' closure by construction). The same
+/// nodes, in the same order, as the general loop.
+#[allow(clippy::too_many_arguments)]
+fn expand_cone(
+    mesh: &Mesh<'_>,
+    cells: &Cells,
+    s: &mut Scratch,
+    at: u32,
+    (r, l): (Ray, Ray),
+    entry: usize,
+    goal: Point,
+) {
+    let n = s.nodes[at as usize];
+    let root = s.roots[n.root as usize];
+    let q = root.at;
+    let range = cells.range(n.cell as usize);
+    let vs = &cells.vertices[range];
+    let m = vs.len();
+    let (left_end, right_end) = (entry, (entry + 1) % m);
+    let mut place = [(Orientation::Collinear, Orientation::Collinear); FAST];
+    for (i, v) in vs.iter().enumerate() {
+        if i != left_end && i != right_end {
+            place[i] = (turn(q, r, Ray::To(v.at)), turn(q, l, Ray::To(v.at)));
+        }
+    }
+    for (i, v) in vs.iter().enumerate() {
+        let id = v.bend;
+        if id != NONE && id != root.corner && i != left_end && i != right_end {
+            let x = v.at;
+            let g = root.g + dist(q, x);
+            let (pr, pl) = place[i];
+            if g < s.best[id as usize] && pr != Orientation::Right && pl != Orientation::Left {
+                if let Some(turn) = round(mesh, id, q, x) {
+                    bend(s, at, id, x, turn, g, goal);
+                }
+            }
+        }
+        if i == entry || v.across == NONE || (v.dead && !s.goal_cell[v.across as usize]) {
+            continue;
+        }
+        let j = if i + 1 == m { 0 } else { i + 1 };
+        let (a, b) = (v.at, vs[j].at);
+        let keep_r = i == right_end || place[i].0 == Orientation::Right;
+        let keep_l = j == left_end || place[j].1 == Orientation::Left;
+        let open = match (keep_r, keep_l) {
+            (true, true) => true,
+            (true, false) => place[j].0 == Orientation::Left,
+            (false, true) => place[i].1 == Orientation::Right,
+            (false, false) => orient_filtered(q, a, b) == Orientation::Left,
+        };
+        if !open {
+            continue;
+        }
+        let cone = (
+            if keep_r { r } else { Ray::To(a) },
+            if keep_l { l } else { Ray::To(b) },
+        );
         let f = root.g + through(q, cone, a, b, goal);
         s.batch.push((
             f,
