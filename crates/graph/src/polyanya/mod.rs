@@ -601,8 +601,6 @@ fn dist(a: Point, b: Point) -> f64 {
 /// `(r, l)` from `q` crosses, `t` mirrored across the edge's line when on `q`'s side
 /// (the paper's heuristic; floating point, a lower bound up to rounding).
 fn through(q: Point, (r, l): (Ray, Ray), a: Point, b: Point, t: Point) -> f64 {
-    let pr = on_edge(q, r, a, b);
-    let pl = on_edge(q, l, a, b);
     let e = b - a;
     let cross = |p: Point| e.x * (p.y - a.y) - e.y * (p.x - a.x);
     let (cq, ct) = (cross(q), cross(t));
@@ -614,12 +612,22 @@ fn through(q: Point, (r, l): (Ray, Ray), a: Point, b: Point, t: Point) -> f64 {
     } else {
         t
     };
-    // Straight from q to t if the line crosses [pr, pl], else round the nearer end.
-    let side = |u: Point, v: Point, w: Point| (v.x - u.x) * (w.y - u.y) - (v.y - u.y) * (w.x - u.x);
-    if side(q, pr, t) >= 0.0 && side(q, pl, t) <= 0.0 {
-        dist(q, t)
+    // Straight from q to t if the line crosses the interval, else round the end on
+    // t's side (the length through a point of the interval is convex along it).
+    let direction = |ray: Ray| match ray {
+        Ray::To(p) => p - q,
+        Ray::Away(p) => q - p,
+    };
+    let (dr, dl) = (direction(r), direction(l));
+    let w = t - q;
+    if dr.x * w.y - dr.y * w.x < 0.0 {
+        let p = on_edge(q, r, a, b);
+        dist(q, p) + dist(p, t)
+    } else if dl.x * w.y - dl.y * w.x > 0.0 {
+        let p = on_edge(q, l, a, b);
+        dist(q, p) + dist(p, t)
     } else {
-        (dist(q, pr) + dist(pr, t)).min(dist(q, pl) + dist(pl, t))
+        dist(q, t)
     }
 }
 
