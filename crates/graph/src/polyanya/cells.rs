@@ -42,6 +42,15 @@ pub(super) struct View {
     pub dead: bool,
 }
 
+/// A corner's ring neighbours (free space on the right of `a -> corner -> b`) and
+/// its views' range in the fan array.
+#[derive(Clone, Copy, Debug)]
+struct Corner {
+    a: Point,
+    b: Point,
+    fan: (u32, u32),
+}
+
 /// The cells, renumbered, in flat arrays.
 #[derive(Debug)]
 pub struct Cells {
@@ -54,8 +63,8 @@ pub struct Cells {
     pub(super) dead_end: Vec<bool>,
     /// Per cell: its index in the decomposition.
     pub(super) original: Vec<u32>,
-    /// Per corner, where its cells start in `fan` (one more entry at the end).
-    fan_first: Vec<u32>,
+    /// Per corner: its ring neighbours and where its cells are in `fan`.
+    corners: Vec<Corner>,
     /// The cells round each corner with their angles there, corner after corner.
     fan: Vec<View>,
     /// Point location: the buckets' grid and, per bucket, the cells whose boxes meet it.
@@ -129,7 +138,7 @@ impl Cells {
             vertices: Vec::with_capacity(total),
             dead_end: Vec::with_capacity(n),
             original,
-            fan_first: Vec::with_capacity(mesh.corners.len() + 1),
+            corners: Vec::with_capacity(mesh.corners.len()),
             fan: Vec::new(),
             grid: Grid {
                 min,
@@ -174,19 +183,23 @@ impl Cells {
             }
         }
         for (id, around) in mesh.vertex_cells.iter().enumerate() {
-            cells.fan_first.push(to_u32(cells.fan.len()));
-            if !bends[id] {
-                continue;
-            }
-            for &c in around {
-                if let Some(j) = mesh.vertex_id[c].iter().position(|&v| v == Some(id)) {
-                    let i = internal[c] as usize;
-                    let k = cells.first[i] as usize + j;
-                    cells.push_view(i, k);
+            let first = to_u32(cells.fan.len());
+            if bends[id] {
+                for &c in around {
+                    if let Some(j) = mesh.vertex_id[c].iter().position(|&v| v == Some(id)) {
+                        let i = internal[c] as usize;
+                        let k = cells.first[i] as usize + j;
+                        cells.push_view(i, k);
+                    }
                 }
             }
+            let (a, b) = mesh.neighbours(id);
+            cells.corners.push(Corner {
+                a,
+                b,
+                fan: (first, to_u32(cells.fan.len())),
+            });
         }
-        cells.fan_first.push(to_u32(cells.fan.len()));
         cells.grid = grid(&boxes, &internal, min, max);
         cells
     }
@@ -198,7 +211,14 @@ impl Cells {
 
     /// The views from corner `id` into the cells round it.
     pub(super) fn fan(&self, id: usize) -> &[View] {
-        &self.fan[self.fan_first[id] as usize..self.fan_first[id + 1] as usize]
+        let (first, end) = self.corners[id].fan;
+        &self.fan[first as usize..end as usize]
+    }
+
+    /// The ring neighbours of corner `id` (see [`Mesh::neighbours`]).
+    pub(super) fn neighbours(&self, id: usize) -> (Point, Point) {
+        let c = &self.corners[id];
+        (c.a, c.b)
     }
 
     /// Writes into `out` the cells (renumbered) whose closed polygon holds `p`, in

@@ -175,7 +175,7 @@ pub fn search(
         for &c in &goal_cells {
             s.goal_cell[c as usize] = true;
         }
-        let found = run(mesh, cells, s, start, &start_cells, goal);
+        let found = run(cells, s, start, &start_cells, goal);
         for &c in &goal_cells {
             s.goal_cell[c as usize] = false;
         }
@@ -235,7 +235,6 @@ pub(crate) fn push_link(links: &mut Vec<usize>, l: usize) {
 
 /// The search itself: the node the goal was seen from.
 fn run(
-    mesh: &Mesh<'_>,
     cells: &Cells,
     s: &mut Scratch,
     start: Point,
@@ -279,7 +278,7 @@ fn run(
                 stack.extend((first..s.nodes.len()).rev().map(to_u32));
             }
         }
-        if let Err(e) = expand_all(mesh, cells, s, &mut stack, goal) {
+        if let Err(e) = expand_all(cells, s, &mut stack, goal) {
             break Err(e);
         }
     };
@@ -292,7 +291,6 @@ fn run(
 /// # Errors
 /// [`DecompositionError::RunawayExpansion`] past the node budget.
 fn expand_all(
-    mesh: &Mesh<'_>,
     cells: &Cells,
     s: &mut Scratch,
     stack: &mut Vec<u32>,
@@ -305,7 +303,7 @@ fn expand_all(
             if root.corner != NONE && root.g > s.best[root.corner as usize] {
                 break;
             }
-            expand(mesh, cells, s, at, goal);
+            expand(cells, s, at, goal);
             if s.nodes.len() >= cells.cap {
                 return Err(DecompositionError::RunawayExpansion {
                     from: root.at,
@@ -352,7 +350,7 @@ fn push(s: &mut Scratch, f: f64, node: Node) {
 pub static EXPANDED: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 pub static BENDS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 pub static PUSHED: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-fn expand(mesh: &Mesh<'_>, cells: &Cells, s: &mut Scratch, at: u32, goal: Point) {
+fn expand(cells: &Cells, s: &mut Scratch, at: u32, goal: Point) {
     EXPANDED.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     let n = s.nodes[at as usize];
     let root = s.roots[n.root as usize];
@@ -374,7 +372,7 @@ fn expand(mesh: &Mesh<'_>, cells: &Cells, s: &mut Scratch, at: u32, goal: Point)
         && range.len() <= FAST
         && let Some(entry) = entry_edge(cells, range.clone(), n.link)
     {
-        expand_cone(mesh, cells, s, at, cone, entry, goal);
+        expand_cone(cells, s, at, cone, entry, goal);
         return;
     }
     let entered = |k: usize| {
@@ -394,7 +392,7 @@ fn expand(mesh: &Mesh<'_>, cells: &Cells, s: &mut Scratch, at: u32, goal: Point)
             let x = v.at;
             let g = root.g + dist(q, x);
             if g < s.best[id as usize] && visible(x) {
-                if let Some(turn) = round(mesh, id, q, x) {
+                if let Some(turn) = round(cells, id, q, x) {
                     bend(s, at, id, x, turn, g, goal);
                 }
             }
@@ -451,7 +449,6 @@ fn entry_edge(cells: &Cells, range: std::ops::Range<usize>, link: u32) -> Option
 /// nodes, in the same order, as the general loop.
 #[allow(clippy::too_many_arguments)]
 fn expand_cone(
-    mesh: &Mesh<'_>,
     cells: &Cells,
     s: &mut Scratch,
     at: u32,
@@ -479,7 +476,7 @@ fn expand_cone(
             let g = root.g + dist(q, x);
             let (pr, pl) = place[i];
             if g < s.best[id as usize] && pr != Orientation::Right && pl != Orientation::Left {
-                if let Some(turn) = round(mesh, id, q, x) {
+                if let Some(turn) = round(cells, id, q, x) {
                     bend(s, at, id, x, turn, g, goal);
                 }
             }
@@ -523,8 +520,8 @@ fn expand_cone(
 /// obstacle there: from the ray's extension round to the ring edge on the obstacle's
 /// side; `None` when the ray runs head-on into the obstacle (no shortest path bends
 /// there then).
-fn round(mesh: &Mesh<'_>, id: u32, q: Point, x: Point) -> Option<(Ray, Ray)> {
-    let (a, b) = mesh.neighbours(id as usize);
+fn round(cells: &Cells, id: u32, q: Point, x: Point) -> Option<(Ray, Ray)> {
+    let (a, b) = cells.neighbours(id as usize);
     match (orient(q, x, a), orient(q, x, b)) {
         (Orientation::Right, Orientation::Left) | (Orientation::Left, Orientation::Right) => None,
         (Orientation::Right, _) | (Orientation::Collinear, Orientation::Right) => {
