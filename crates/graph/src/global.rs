@@ -1,11 +1,16 @@
 //! The global optimum: the shortest collision-free path from start to goal over all
 //! corridors.
 //!
-//! A* over the reduced visibility graph (start, goal and the convex obstacle vertices;
-//! an edge only where its line is tangent to the obstacle at each obstacle-vertex end),
-//! with the graph discovered lazily: when a node is expanded, its visible vertices are
-//! found by pushing view cones out through the convex cells of the decomposition
-//! (the private `visibility` module). Touching obstacle boundaries (sliding along an
+//! Queries ([`Navigator`], [`global_shortest_path`]) run the Polyanya search (Cui,
+//! Harabor and Grastien, IJCAI 2017; the private `polyanya` module) over the convex
+//! cells: view cones from a root (the start or a bend corner) pushed through the cells'
+//! links in order of g + a lower bound through the link to the goal, so only the cells
+//! near the optimal path are touched. The previous search stays as a reference
+//! ([`visibility_graph_shortest_path`]): A* over the reduced visibility graph (start,
+//! goal and the convex obstacle vertices; an edge only where its line is tangent to the
+//! obstacle at each obstacle-vertex end), discovered lazily by pushing each node's view
+//! cones through the cells (the private `visibility` module). Both give the same paths
+//! (a property test compares them). Touching obstacle boundaries (sliding along an
 //! edge, passing through a vertex) is allowed; entering an obstacle's interior is not.
 
 use std::cmp::Ordering;
@@ -49,14 +54,13 @@ pub struct GlobalPath {
 /// when the cells are not a consistent cell complex.
 ///
 /// # Complexity
-/// For n obstacle vertices: building the mesh costs O(sum over cells of edges x links
-/// of the cell), linear in practice. A* expands each of the n + 2 nodes at most once;
-/// an expansion costs time proportional to the view cones it pushes (about the size of
-/// the node's visibility region in practice, O(n^2) in the worst case, as for
-/// triangular expansion), plus O(log n) per relaxed edge. The corridor costs one more
-/// expansion per path piece, following only the cones towards the piece's end. Worst
-/// case O(n^3); on cluttered maps far less, since visibility regions are small and A*
-/// expands only nodes near the optimal path.
+/// Building the mesh costs O(sum over cells of edges x links of the cell), linear in
+/// practice, plus O(c log c) to order c cells; then one query of [`Navigator`]: the
+/// Polyanya search expands the nodes (a root's view into one cell) whose g + h is below
+/// the optimal length, each at the cost of its cell's size, each corner a root once per
+/// improvement of its g, with O(log N) per open-list operation; in practice the cells
+/// near the optimal path. (Polyanya's worst case is exponential in theory: a cone tree
+/// per root.) The corridor costs O(links) plus the fans at the bends.
 pub fn global_shortest_path(
     decomposition: &Decomposition,
     start: Point,
@@ -105,7 +109,8 @@ impl<'d> Navigator<'d> {
     ///
     /// # Complexity
     /// O(sum over cells of edges x links of the cell), linear in practice, plus
-    /// O(c log c) for the point-location index of c cells.
+    /// O(c log c) to order c cells along a Z-order curve, and a point-location grid of
+    /// about c buckets (each cell listed in the buckets its box meets).
     pub fn new(decomposition: &'d Decomposition) -> Result<Self, PlanError> {
         let mesh = Mesh::new(decomposition)?;
         let cells = Cells::new(&mesh);
@@ -123,7 +128,7 @@ impl<'d> Navigator<'d> {
     /// As [`global_shortest_path`].
     ///
     /// # Complexity
-    /// Point location O(log c) expected, then the search: each expansion costs the size
+    /// Point location O(cells in the point's grid bucket), then the search: each expansion costs the size
     /// of one cell, each open-list operation O(log N); it expands the search nodes whose
     /// f = g + h is below the optimal length (each corner as a root once per improvement
     /// of its g), in practice the cells near the optimal path. The corridor costs

@@ -5,9 +5,9 @@
 //!   optimizers' [`Corridor`].
 //! - [`exact`]: the exact optimum of a corridor (the funnel algorithm), the yardstick
 //!   for every optimizer.
-//! - [`global`]: the shortest collision-free path over all corridors (A* over the
-//!   reduced visibility graph, visibility found by expanding view cones through the
-//!   convex cells), with the corridor of links it crosses.
+//! - [`global`]: the shortest collision-free path over all corridors (the Polyanya
+//!   search over the convex cells; [`Navigator`] builds the mesh once for many
+//!   queries), with the corridor of links it crosses.
 //!
 //! Nothing here prints or touches files; every failure is a typed error.
 //!
@@ -61,8 +61,7 @@ pub mod exact;
 pub mod global;
 mod mesh;
 pub mod network;
-#[doc(hidden)]
-pub mod polyanya;
+mod polyanya;
 mod visibility;
 
 pub use corridor::Corridor;

@@ -53,7 +53,7 @@ struct Corner {
 
 /// The cells, renumbered, in flat arrays.
 #[derive(Debug)]
-pub struct Cells {
+pub(crate) struct Cells {
     /// Per cell, where its vertices start in `vertices` (one more entry at the end).
     first: Vec<u32>,
     /// The cells' vertices, counter-clockwise, cell after cell.

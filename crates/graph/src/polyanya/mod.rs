@@ -5,18 +5,22 @@
 //! A search node is a root (the start, or an obstacle corner the path bends at) and the
 //! view cone from it into one cell: either through an interval of a link (the part of
 //! the link the root sees through its parent's cone), or, at a root, the whole cell (the
-//! start's cells) or a tangent wedge of the corner in each cell round it. Nodes are
-//! expanded in order of f = g + h: g is the length to the root, h the length from the
-//! root through the interval to the goal (the goal mirrored across the link's line when
-//! it is on the root's side), a lower bound, so the first goal popped is the optimum.
-//! Expanding a node pushes its cone through the links of its cell (the observable
-//! successors); every obstacle corner the cone sees that a shortest path can bend at
-//! becomes a new root (the non-observable successors: the corner's tangent wedges in the
-//! cells round it). Pruning, as in the paper: a root is expanded again only when reached
-//! by a strictly shorter g (root-level pruning); cells that lead nowhere (one link, no
-//! bend corner, not the goal's) are not entered (dead ends); and a node with a single
-//! successor from the same root is expanded at once, without the open list (collinear
-//! or intermediate expansions).
+//! start's cells) or, at a bend, the view on past the corner in each cell round it.
+//! Nodes are expanded in order of f = g + h: g is the length to the root, h the length
+//! from the root through the interval to the goal (the goal mirrored across the link's
+//! line when it is on the root's side), a lower bound, so the first goal popped is the
+//! optimum. Expanding a node pushes its cone through the links of its cell (the
+//! observable successors); every bend corner (a reflex corner of the free space) the
+//! cone sees along a ray that touches the obstacle there, rather than running into it,
+//! becomes a new root (the non-observable successors: the view from the ray's
+//! extension round to the ring edge on the obstacle's side, in each cell round the
+//! corner, cut to the cell's angle there). A bend is an open-list entry of its own
+//! (f = g + its distance to the goal); its views are made when it comes off the list.
+//! Pruning, as in the paper: a corner becomes a root again only when reached by a
+//! strictly shorter g (root-level pruning; its older nodes are dropped when popped);
+//! cells that lead nowhere (one link, no bend corner, not the goal's) are not entered
+//! (dead ends); and a node with a single successor from the same root is expanded at
+//! once, without the open list (intermediate expansions).
 //!
 //! Every topological decision (which side, which cone) is an exact orientation test on
 //! input points: cone bounds are rays from the root through mesh vertices (or away from
@@ -34,11 +38,12 @@ use crate::visibility::{Ray, clip, in_cone, orient_filtered, turn};
 
 mod cells;
 
-pub use cells::Cells;
+pub(crate) use cells::Cells;
 use cells::{NONE, to_u32};
 
 /// A root: where a path piece starts, the corner there (`NONE` for the start), the
-/// length from the start, the node it was seen from and the view on past it.
+/// length from the start, the node it was seen from and the view on past it (bounds
+/// from the corner; unused at the start).
 #[derive(Clone, Copy, Debug)]
 struct Root {
     at: Point,
@@ -108,7 +113,7 @@ impl Ord for Open {
 
 /// The per-query arrays, kept between queries.
 #[derive(Debug, Default)]
-pub struct Scratch {
+pub(crate) struct Scratch {
     nodes: Vec<Node>,
     roots: Vec<Root>,
     open: BinaryHeap<Open>,
@@ -129,7 +134,7 @@ pub struct Scratch {
 
 /// The result of a search: the path's points (start, bends, goal) and the links it
 /// crosses, in order (see [`crate::GlobalPath`]).
-pub struct Found {
+pub(crate) struct Found {
     pub points: Vec<Point>,
     pub links: Vec<usize>,
 }
@@ -146,7 +151,7 @@ pub struct Found {
 /// below the optimum, each root (corner) once per improvement of its g, with O(log N)
 /// per open-list operation. Worst case exponential in theory as for Polyanya (a cone
 /// tree per root); in practice it touches the cells near the optimal path only.
-pub fn search(
+pub(crate) fn search(
     mesh: &Mesh<'_>,
     cells: &Cells,
     scratch: &mut Scratch,
@@ -335,7 +340,6 @@ fn expand_all(
 }
 
 fn push(s: &mut Scratch, f: f64, node: Node) {
-    PUSHED.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     s.nodes.push(node);
     s.open.push(Open {
         f,
@@ -347,11 +351,7 @@ fn push(s: &mut Scratch, f: f64, node: Node) {
 /// Expands node `at`: the goal if in view (onto the open list), new roots at the bend
 /// corners in view (onto the open list), and the cones through the cell's links (into
 /// `s.batch`).
-pub static EXPANDED: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-pub static BENDS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-pub static PUSHED: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 fn expand(cells: &Cells, s: &mut Scratch, at: u32, goal: Point) {
-    EXPANDED.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     let n = s.nodes[at as usize];
     let root = s.roots[n.root as usize];
     let q = root.at;
@@ -391,10 +391,11 @@ fn expand(cells: &Cells, s: &mut Scratch, at: u32, goal: Point) {
         if id != NONE && id != root.corner && !entered(k) && !entered(previous) {
             let x = v.at;
             let g = root.g + dist(q, x);
-            if g < s.best[id as usize] && visible(x) {
-                if let Some(turn) = round(cells, id, q, x) {
-                    bend(s, at, id, x, turn, g, goal);
-                }
+            if g < s.best[id as usize]
+                && visible(x)
+                && let Some(turn) = round(cells, id, q, x)
+            {
+                bend(s, at, id, x, turn, g, goal);
             }
         }
         if v.across == NONE || v.link == n.link || (v.dead && !s.goal_cell[v.across as usize]) {
@@ -475,10 +476,12 @@ fn expand_cone(
             let x = v.at;
             let g = root.g + dist(q, x);
             let (pr, pl) = place[i];
-            if g < s.best[id as usize] && pr != Orientation::Right && pl != Orientation::Left {
-                if let Some(turn) = round(cells, id, q, x) {
-                    bend(s, at, id, x, turn, g, goal);
-                }
+            if g < s.best[id as usize]
+                && pr != Orientation::Right
+                && pl != Orientation::Left
+                && let Some(turn) = round(cells, id, q, x)
+            {
+                bend(s, at, id, x, turn, g, goal);
             }
         }
         if i == entry || v.across == NONE || (v.dead && !s.goal_cell[v.across as usize]) {
@@ -535,7 +538,6 @@ fn round(cells: &Cells, id: u32, q: Point, x: Point) -> Option<(Ray, Ray)> {
 /// that touches the obstacle there, onto the open list; its views ([`views`]) are made
 /// when it comes off it, if no shorter g reached the corner meanwhile.
 fn bend(s: &mut Scratch, at: u32, id: u32, x: Point, turn: (Ray, Ray), g: f64, goal: Point) {
-    BENDS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     let best = &mut s.best[id as usize];
     if best.is_infinite() {
         s.touched.push(id);
@@ -577,7 +579,6 @@ fn views(cells: &Cells, s: &mut Scratch, r: u32) {
                 None => continue,
             }
         };
-        PUSHED.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         s.nodes.push(Node {
             cell: view.cell,
             link: NONE,
