@@ -12,7 +12,7 @@ pub(super) const NONE: u32 = u32::MAX;
 
 /// A vertex of a cell, with the cell's edge from it to the next vertex.
 #[derive(Clone, Copy, Debug)]
-pub(super) struct Vertex {
+pub(crate) struct Vertex {
     pub at: Point,
     /// Its corner id if a shortest path can bend there, else `NONE`.
     pub bend: u32,
@@ -25,6 +25,9 @@ pub(super) struct Vertex {
     /// Whether both ends of the edge are vertices of the cell across too (so a cone
     /// coming in across it had them in view already).
     pub shared: bool,
+    /// The edge's index in the cell across, if it is that cell's only edge on the link
+    /// and shared (`NONE` otherwise): where a cone coming in across it enters.
+    pub back: u32,
 }
 
 /// A cell round a corner and its angle there.
@@ -166,6 +169,7 @@ impl Cells {
                     link: acr.map_or(NONE, |a| to_u32(a.link)),
                     dead: false,
                     shared: false,
+                    back: NONE,
                 });
             }
         }
@@ -180,6 +184,20 @@ impl Cells {
                 let v = &mut cells.vertices[k];
                 v.dead = v.across != NONE && cells.dead_end[v.across as usize];
                 v.shared = shared;
+            }
+        }
+        for c in 0..n {
+            for k in cells.range(c) {
+                let v = cells.vertices[k];
+                if v.across != NONE {
+                    let other = cells.range(v.across as usize);
+                    let mut on = other.clone().filter(|&o| cells.vertices[o].link == v.link);
+                    if let (Some(o), None) = (on.next(), on.next())
+                        && cells.vertices[o].shared
+                    {
+                        cells.vertices[k].back = to_u32(o - other.start);
+                    }
+                }
             }
         }
         for (id, around) in mesh.vertex_cells.iter().enumerate() {

@@ -68,6 +68,9 @@ struct Node {
     cone: Option<(Ray, Ray)>,
     /// Whether the bounds are a corner's tangent wedge (may be far from the cell).
     wedge: bool,
+    /// The index in the cell of the edge the cone entered by, when it is the cell's
+    /// only edge on that link and shared with the cell it came from; else `NONE`.
+    entry: u32,
 }
 
 /// What an open-list entry is.
@@ -265,6 +268,7 @@ fn run(
                 root: 0,
                 cone: None,
                 wedge: false,
+                entry: NONE,
             },
         );
     }
@@ -369,10 +373,9 @@ fn expand(cells: &Cells, s: &mut Scratch, at: u32, goal: Point) {
         });
     }
     if let (Some(cone), false) = (n.cone, n.wedge)
-        && range.len() <= FAST
-        && let Some(entry) = entry_edge(cells, range.clone(), n.link)
+        && n.entry != NONE
     {
-        expand_cone(cells, s, at, cone, entry, goal);
+        expand_cone(cells, s, at, cone, n.entry as usize, goal);
         return;
     }
     let entered = |k: usize| {
@@ -420,28 +423,15 @@ fn expand(cells: &Cells, s: &mut Scratch, at: u32, goal: Point) {
                 root: n.root,
                 cone: Some(cone),
                 wedge: false,
+                entry: v.back,
             },
         ));
     }
 }
 
-/// The largest cell [`expand_cone`] takes.
-const FAST: usize = 32;
-
-/// The edge (its index in the cell) of the one link edge on link `link` whose both ends
-/// are vertices of the cell across, if there is exactly one.
-fn entry_edge(cells: &Cells, range: std::ops::Range<usize>, link: u32) -> Option<usize> {
-    let mut found = None;
-    for (i, v) in cells.vertices[range].iter().enumerate() {
-        if v.link == link {
-            if found.is_some() || !v.shared {
-                return None;
-            }
-            found = Some(i);
-        }
-    }
-    found
-}
+/// The largest cell whose vertices [`expand_cone`] places one by one (past it, by
+/// bisection).
+const SMALL: usize = 6;
 
 /// [`expand`] for a cone `(r, l)` that came in by edge `entry` of its cell (both ends
 /// shared with the cell it came from): every other vertex is placed against the two
@@ -464,59 +454,154 @@ fn expand_cone(
     let vs = &cells.vertices[range];
     let m = vs.len();
     let (left_end, right_end) = (entry, (entry + 1) % m);
-    let mut place = [(Orientation::Collinear, Orientation::Collinear); FAST];
-    for (i, v) in vs.iter().enumerate() {
-        if i != left_end && i != right_end {
-            place[i] = (turn(q, r, Ray::To(v.at)), turn(q, l, Ray::To(v.at)));
+    let of = |v: &cells::Vertex| (turn(q, r, Ray::To(v.at)), turn(q, l, Ray::To(v.at)));
+    let here = Here {
+        cells,
+        at,
+        node: n,
+        root,
+        cone: (r, l),
+        goal,
+    };
+    if m <= SMALL {
+        let mut place = [(Orientation::Collinear, Orientation::Collinear); SMALL];
+        for (i, v) in vs.iter().enumerate() {
+            if i != left_end && i != right_end {
+                place[i] = of(v);
+            }
         }
+        for i in 0..m {
+            let j = if i + 1 == m { 0 } else { i + 1 };
+            let ends = (
+                i == right_end || i == left_end,
+                i == right_end,
+                j == left_end,
+            );
+            here.visit(s, vs, i, j, place[i], place[j], ends);
+        }
+        return;
     }
-    for (i, v) in vs.iter().enumerate() {
+    // Counter-clockwise from the entry's right end to its left end, the vertices seen
+    // from q (outside the cell, beyond the entry) lie first right of the right bound,
+    // then in the cone, then left of the left bound (the cell spans less than 180
+    // degrees from q): find the run in the cone by bisection, and visit only it and the
+    // edges that reach it, in that order.
+    let index = |t: usize| (right_end + t) % m;
+    let right_of = |t: usize| turn(q, r, Ray::To(vs[index(t)].at)) == Orientation::Right;
+    let left_of = |t: usize| turn(q, l, Ray::To(vs[index(t)].at)) == Orientation::Left;
+    let first = partition(1, m - 1, right_of);
+    let end = partition(1, m - 1, |t| !left_of(t));
+    let place = |t: usize| {
+        if t == 0 || t == m - 1 {
+            (Orientation::Collinear, Orientation::Collinear)
+        } else if t < first {
+            (Orientation::Right, Orientation::Right)
+        } else if t >= end {
+            (Orientation::Left, Orientation::Left)
+        } else {
+            of(&vs[index(t)])
+        }
+    };
+    let from = first.max(1) - 1;
+    let mut current = place(from);
+    for t in from..=end.min(m - 2) {
+        let next = place(t + 1);
+        let ends = (t == 0, t == 0, t + 1 == m - 1);
+        here.visit(s, vs, index(t), index(t + 1), current, next, ends);
+        current = next;
+    }
+}
+
+/// What [`expand_cone`] expands: the node, its root and cone, and the goal.
+struct Here<'c> {
+    cells: &'c Cells,
+    at: u32,
+    node: Node,
+    root: Root,
+    cone: (Ray, Ray),
+    goal: Point,
+}
+
+impl Here<'_> {
+    /// Vertex `i` of the cell (a bend test) and its edge to vertex `j` (the cone's cut),
+    /// given their places against the bounds; `ends`: whether `i` is an end of the
+    /// entry, whether it is the entry's right end, whether `j` is its left end.
+    #[allow(clippy::too_many_arguments)]
+    fn visit(
+        &self,
+        s: &mut Scratch,
+        vs: &[cells::Vertex],
+        i: usize,
+        j: usize,
+        place_i: (Orientation, Orientation),
+        place_j: (Orientation, Orientation),
+        (entry_end, right_end, left_end): (bool, bool, bool),
+    ) {
+        let (q, (r, l), goal) = (self.root.at, self.cone, self.goal);
+        let v = vs[i];
         let id = v.bend;
-        if id != NONE && id != root.corner && i != left_end && i != right_end {
+        if id != NONE && id != self.root.corner && !entry_end {
             let x = v.at;
-            let g = root.g + dist(q, x);
-            let (pr, pl) = place[i];
+            let g = self.root.g + dist(q, x);
+            let (pr, pl) = place_i;
             if g < s.best[id as usize]
                 && pr != Orientation::Right
                 && pl != Orientation::Left
-                && let Some(turn) = round(cells, id, q, x)
+                && let Some(turn) = round(self.cells, id, q, x)
             {
-                bend(s, at, id, x, turn, g, goal);
+                bend(s, self.at, id, x, turn, g, goal);
             }
         }
-        if i == entry || v.across == NONE || (v.dead && !s.goal_cell[v.across as usize]) {
-            continue;
+        if v.link == self.node.link
+            || v.across == NONE
+            || (v.dead && !s.goal_cell[v.across as usize])
+        {
+            return;
         }
-        let j = if i + 1 == m { 0 } else { i + 1 };
         let (a, b) = (v.at, vs[j].at);
-        let keep_r = i == right_end || place[i].0 == Orientation::Right;
-        let keep_l = j == left_end || place[j].1 == Orientation::Left;
+        let keep_r = right_end || place_i.0 == Orientation::Right;
+        let keep_l = left_end || place_j.1 == Orientation::Left;
         let open = match (keep_r, keep_l) {
             (true, true) => true,
-            (true, false) => place[j].0 == Orientation::Left,
-            (false, true) => place[i].1 == Orientation::Right,
+            (true, false) => place_j.0 == Orientation::Left,
+            (false, true) => place_i.1 == Orientation::Right,
             (false, false) => orient_filtered(q, a, b) == Orientation::Left,
         };
         if !open {
-            continue;
+            return;
         }
         let cone = (
             if keep_r { r } else { Ray::To(a) },
             if keep_l { l } else { Ray::To(b) },
         );
-        let f = root.g + through(q, cone, a, b, goal);
+        let f = self.root.g + through(q, cone, a, b, goal);
         s.batch.push((
             f,
             Node {
                 cell: v.across,
                 link: v.link,
-                parent: at,
-                root: n.root,
+                parent: self.at,
+                root: self.node.root,
                 cone: Some(cone),
                 wedge: false,
+                entry: v.back,
             },
         ));
     }
+}
+
+/// The first `t` in `lo..hi` where `holds` fails (`hi` if none), for a `holds` that is
+/// true on a prefix of `lo..hi`.
+fn partition(mut lo: usize, mut hi: usize, holds: impl Fn(usize) -> bool) -> usize {
+    while lo < hi {
+        let mid = lo + (hi - lo) / 2;
+        if holds(mid) {
+            lo = mid + 1;
+        } else {
+            hi = mid;
+        }
+    }
+    lo
 }
 
 /// The view on past bend corner `id` (at `x`) for a ray from `q` that touches the
@@ -586,6 +671,7 @@ fn views(cells: &Cells, s: &mut Scratch, r: u32) {
             root: r,
             cone: Some(cone),
             wedge,
+            entry: NONE,
         });
     }
 }
