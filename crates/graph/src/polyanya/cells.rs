@@ -43,6 +43,8 @@ pub(super) struct View {
     pub flat: bool,
     /// Whether the cell is a dead end.
     pub dead: bool,
+    /// The corner's index in the cell's vertices.
+    pub vertex: u32,
 }
 
 /// A corner's ring neighbours (free space on the right of `a -> corner -> b`) and
@@ -283,6 +285,7 @@ impl Cells {
             left: u,
             flat: orient(w, x, u) != Orientation::Right,
             dead: self.dead_end[c],
+            vertex: to_u32(k - range.start),
         });
     }
 

@@ -69,7 +69,9 @@ struct Node {
     /// Whether the bounds are a corner's tangent wedge (may be far from the cell).
     wedge: bool,
     /// The index in the cell of the edge the cone entered by, when it is the cell's
-    /// only edge on that link and shared with the cell it came from; else `NONE`.
+    /// only edge on that link and shared with the cell it came from; or, with
+    /// [`AT_VERTEX`], of the vertex the root is at (a bend's view, a plain cone within
+    /// the cell's angle there); else `NONE`.
     entry: u32,
 }
 
@@ -375,7 +377,7 @@ fn expand(cells: &Cells, s: &mut Scratch, at: u32, goal: Point) {
     if let (Some(cone), false) = (n.cone, n.wedge)
         && n.entry != NONE
     {
-        expand_cone(cells, s, at, cone, n.entry as usize, goal);
+        expand_cone(cells, s, at, cone, n.entry, goal);
         return;
     }
     let entered = |k: usize| {
@@ -429,6 +431,9 @@ fn expand(cells: &Cells, s: &mut Scratch, at: u32, goal: Point) {
     }
 }
 
+/// Marks [`Node::entry`] as a vertex.
+const AT_VERTEX: u32 = 1 << 31;
+
 /// The largest cell whose vertices [`expand_cone`] places one by one (past it, by
 /// bisection).
 const SMALL: usize = 6;
@@ -444,7 +449,7 @@ fn expand_cone(
     s: &mut Scratch,
     at: u32,
     (r, l): (Ray, Ray),
-    entry: usize,
+    entry: u32,
     goal: Point,
 ) {
     let n = s.nodes[at as usize];
@@ -453,7 +458,16 @@ fn expand_cone(
     let range = cells.range(n.cell as usize);
     let vs = &cells.vertices[range];
     let m = vs.len();
-    let (left_end, right_end) = (entry, (entry + 1) % m);
+    // From an edge: the vertices strictly between its right end and its left end
+    // (counter-clockwise) face the cone. From a vertex (the root): all others do, and
+    // its two edges are not crossed.
+    let vertex = entry & AT_VERTEX != 0;
+    let entry = (entry & !AT_VERTEX) as usize;
+    let (left_end, right_end) = if vertex {
+        (entry, entry)
+    } else {
+        (entry, (entry + 1) % m)
+    };
     let of = |v: &cells::Vertex| (turn(q, r, Ray::To(v.at)), turn(q, l, Ray::To(v.at)));
     let here = Here {
         cells,
@@ -472,11 +486,16 @@ fn expand_cone(
         }
         for i in 0..m {
             let j = if i + 1 == m { 0 } else { i + 1 };
-            let ends = (
-                i == right_end || i == left_end,
-                i == right_end,
-                j == left_end,
-            );
+            let ends = if vertex {
+                (i == entry, false, false, i == entry || j == entry)
+            } else {
+                (
+                    i == right_end || i == left_end,
+                    i == right_end,
+                    j == left_end,
+                    false,
+                )
+            };
             here.visit(s, vs, i, j, place[i], place[j], ends);
         }
         return;
@@ -489,10 +508,12 @@ fn expand_cone(
     let index = |t: usize| (right_end + t) % m;
     let right_of = |t: usize| turn(q, r, Ray::To(vs[index(t)].at)) == Orientation::Right;
     let left_of = |t: usize| turn(q, l, Ray::To(vs[index(t)].at)) == Orientation::Left;
-    let first = partition(1, m - 1, right_of);
-    let end = partition(1, m - 1, |t| !left_of(t));
+    // The facing vertices: t in 1..last.
+    let last = if vertex { m } else { m - 1 };
+    let first = partition(1, last, right_of);
+    let end = partition(1, last, |t| !left_of(t));
     let place = |t: usize| {
-        if t == 0 || t == m - 1 {
+        if t == 0 || t == last {
             (Orientation::Collinear, Orientation::Collinear)
         } else if t < first {
             (Orientation::Right, Orientation::Right)
@@ -502,11 +523,20 @@ fn expand_cone(
             of(&vs[index(t)])
         }
     };
-    let from = first.max(1) - 1;
+    // Edges from t to t + 1 that can meet the cone; from a vertex, not its own two.
+    let from = if vertex {
+        first.max(2) - 1
+    } else {
+        first.max(1) - 1
+    };
     let mut current = place(from);
-    for t in from..=end.min(m - 2) {
+    for t in from..=end.min(last - 1) {
         let next = place(t + 1);
-        let ends = (t == 0, t == 0, t + 1 == m - 1);
+        let ends = if vertex {
+            (false, false, false, t + 1 == last)
+        } else {
+            (t == 0, t == 0, t + 1 == last, false)
+        };
         here.visit(s, vs, index(t), index(t + 1), current, next, ends);
         current = next;
     }
@@ -525,7 +555,8 @@ struct Here<'c> {
 impl Here<'_> {
     /// Vertex `i` of the cell (a bend test) and its edge to vertex `j` (the cone's cut),
     /// given their places against the bounds; `ends`: whether `i` is an end of the
-    /// entry, whether it is the entry's right end, whether `j` is its left end.
+    /// entry (or the root), whether it is the entry's right end, whether `j` is its
+    /// left end, whether the edge is one of the root's own (not crossed).
     #[allow(clippy::too_many_arguments)]
     fn visit(
         &self,
@@ -535,7 +566,7 @@ impl Here<'_> {
         j: usize,
         place_i: (Orientation, Orientation),
         place_j: (Orientation, Orientation),
-        (entry_end, right_end, left_end): (bool, bool, bool),
+        (entry_end, right_end, left_end, own): (bool, bool, bool, bool),
     ) {
         let (q, (r, l), goal) = (self.root.at, self.cone, self.goal);
         let v = vs[i];
@@ -552,7 +583,8 @@ impl Here<'_> {
                 bend(s, self.at, id, x, turn, g, goal);
             }
         }
-        if v.link == self.node.link
+        if own
+            || v.link == self.node.link
             || v.across == NONE
             || (v.dead && !s.goal_cell[v.across as usize])
         {
@@ -671,7 +703,7 @@ fn views(cells: &Cells, s: &mut Scratch, r: u32) {
             root: r,
             cone: Some(cone),
             wedge,
-            entry: NONE,
+            entry: if wedge { NONE } else { view.vertex | AT_VERTEX },
         });
     }
 }
