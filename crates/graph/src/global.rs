@@ -13,7 +13,6 @@
 //! (a property test compares them). Touching obstacle boundaries (sliding along an
 //! edge, passing through a vertex) is allowed; entering an obstacle's interior is not.
 
-use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use std::sync::Mutex;
 
@@ -25,7 +24,7 @@ use crate::corridor::Corridor;
 use crate::error::{DecompositionError, PlanError};
 use crate::mesh::Mesh;
 use crate::network::check_finite;
-use crate::polyanya::{Cells, Scratch, push_link, search};
+use crate::polyanya::{Cells, Least, Scratch, push_link, search};
 use crate::visibility::{Expander, Node, Nodes};
 
 /// The shortest collision-free path and the corridor of free links it crosses.
@@ -222,9 +221,9 @@ fn astar(nodes: &Nodes<'_, '_>, expander: &mut Expander) -> Result<Vec<Node>, Pl
     g[nodes.index(Node::Start)] = 0.0;
     heap.push(Open {
         f: nalgebra::distance(&nodes.position(Node::Start), &goal),
-        node: Node::Start,
+        key: Node::Start,
     });
-    while let Some(Open { node: u, .. }) = heap.pop() {
+    while let Some(Least { key: u, .. }) = heap.pop() {
         let ui = nodes.index(u);
         if closed[ui] {
             continue;
@@ -272,7 +271,7 @@ fn astar(nodes: &Nodes<'_, '_>, expander: &mut Expander) -> Result<Vec<Node>, Pl
                 parent[vi] = Some(u);
                 heap.push(Open {
                     f: d + nalgebra::distance(&pv, &goal),
-                    node: v,
+                    key: v,
                 });
             }
             false
@@ -331,33 +330,9 @@ fn corridor_links(
     Ok(links)
 }
 
-/// An entry of the A* open list, ordered so the smallest `f` pops first (of equal
-/// `f`, the first node in [`Node`]'s order).
-#[derive(Clone, Copy, Debug)]
-struct Open {
-    f: f64,
-    node: Node,
-}
-
-impl PartialEq for Open {
-    fn eq(&self, other: &Self) -> bool {
-        self.cmp(other) == Ordering::Equal
-    }
-}
-impl Eq for Open {}
-impl PartialOrd for Open {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
-}
-impl Ord for Open {
-    fn cmp(&self, other: &Self) -> Ordering {
-        other
-            .f
-            .total_cmp(&self.f)
-            .then_with(|| other.node.cmp(&self.node))
-    }
-}
+/// An entry of the A* open list: the smallest `f` pops first (of equal `f`, the first
+/// node in [`Node`]'s order).
+type Open = Least<Node>;
 
 #[cfg(test)]
 mod tests {

@@ -75,44 +75,46 @@ struct Node {
     entry: u32,
 }
 
-/// What an open-list entry is.
+/// What an open-list entry is, in the order ties pop.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 enum Kind {
-    /// A node, by index.
-    Node,
-    /// A root at a bend whose views are still to be made, by root index.
-    Bend,
     /// The goal, seen from the node of that index.
     Goal,
+    /// A root at a bend whose views are still to be made, by root index.
+    Bend,
+    /// A node, by index.
+    Node,
 }
 
 /// An open-list entry: smallest `f` first, then the goal, a bend, a node, then the
 /// oldest.
+type Open = Least<(Kind, u32)>;
+
+/// An entry of a max-heap open list ordered so that the smallest `f` pops first, of
+/// equal `f` the smallest key.
 #[derive(Clone, Copy, Debug)]
-struct Open {
-    f: f64,
-    index: u32,
-    kind: Kind,
+pub(crate) struct Least<K> {
+    pub f: f64,
+    pub key: K,
 }
 
-impl PartialEq for Open {
+impl<K: Ord> PartialEq for Least<K> {
     fn eq(&self, other: &Self) -> bool {
         self.cmp(other) == Ordering::Equal
     }
 }
-impl Eq for Open {}
-impl PartialOrd for Open {
+impl<K: Ord> Eq for Least<K> {}
+impl<K: Ord> PartialOrd for Least<K> {
     fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
         Some(self.cmp(other))
     }
 }
-impl Ord for Open {
+impl<K: Ord> Ord for Least<K> {
     fn cmp(&self, other: &Self) -> Ordering {
         other
             .f
             .total_cmp(&self.f)
-            .then_with(|| self.kind.cmp(&other.kind))
-            .then_with(|| other.index.cmp(&self.index))
+            .then_with(|| other.key.cmp(&self.key))
     }
 }
 
@@ -276,7 +278,10 @@ fn run(
     }
     let mut stack = std::mem::take(&mut s.stack);
     let found = loop {
-        let Some(Open { index, kind, .. }) = s.open.pop() else {
+        let Some(Least {
+            key: (kind, index), ..
+        }) = s.open.pop()
+        else {
             break Err(PlanError::Unreachable);
         };
         stack.clear();
@@ -349,8 +354,7 @@ fn push(s: &mut Scratch, f: f64, node: Node) {
     s.nodes.push(node);
     s.open.push(Open {
         f,
-        index: to_u32(s.nodes.len() - 1),
-        kind: Kind::Node,
+        key: (Kind::Node, to_u32(s.nodes.len() - 1)),
     });
 }
 
@@ -370,8 +374,7 @@ fn expand(cells: &Cells, s: &mut Scratch, at: u32, goal: Point) {
     if s.goal_cell[cell] && (n.cone.is_none() || visible(goal)) {
         s.open.push(Open {
             f: root.g + dist(q, goal),
-            index: at,
-            kind: Kind::Goal,
+            key: (Kind::Goal, at),
         });
     }
     if let (Some(cone), false) = (n.cone, n.wedge)
@@ -669,8 +672,7 @@ fn bend(s: &mut Scratch, at: u32, id: u32, x: Point, turn: (Ray, Ray), g: f64, g
     });
     s.open.push(Open {
         f: g + dist(x, goal),
-        index: to_u32(s.roots.len() - 1),
-        kind: Kind::Bend,
+        key: (Kind::Bend, to_u32(s.roots.len() - 1)),
     });
 }
 
