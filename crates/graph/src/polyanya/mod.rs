@@ -441,11 +441,14 @@ const AT_VERTEX: u32 = 1 << 31;
 /// bisection).
 const SMALL: usize = 6;
 
-/// [`expand`] for a cone `(r, l)` that came in by edge `entry` of its cell (both ends
-/// shared with the cell it came from): every other vertex is placed against the two
-/// bounds once, and each edge's cut of the cone and the bend tests are read off those
-/// places (the entry's ends lie within the bounds' closure by construction). The same
-/// nodes, in the same order, as the general loop.
+/// [`expand`] for a plain cone `(r, l)` that came in by edge `entry` of its cell (both
+/// ends shared with the cell it came from), or, with [`AT_VERTEX`], from the root at
+/// vertex `entry` of the cell (a bend's view): every vertex facing the cone is placed
+/// against the two bounds once, and each edge's cut of the cone and the bend tests are
+/// read off those places (the entry's ends lie within the bounds' closure by
+/// construction). The same nodes as the general loop; in a cell of at most [`SMALL`]
+/// vertices in the same order, in a larger one counter-clockwise from the entry, with
+/// only the vertices in the cone and the edges that reach them visited.
 #[allow(clippy::too_many_arguments)]
 fn expand_cone(
     cells: &Cells,
