@@ -140,15 +140,26 @@ impl<'d> Navigator<'d> {
             Some(s) => s,
             None => own.insert(Scratch::default()),
         };
-        let found = search(&self.mesh, &self.cells, scratch, start, goal)?;
+        let found = search(&self.mesh, &self.cells, scratch, start, goal);
         drop(guard);
-        Ok(assemble(
-            self.mesh.dec,
-            start,
-            goal,
-            found.points,
-            found.links,
-        ))
+        match found {
+            Ok(found) => Ok(assemble(
+                self.mesh.dec,
+                start,
+                goal,
+                found.points,
+                found.links,
+            )),
+            // Polyanya's cones multiply on meshes of many thin cells round one obstacle
+            // (MAKLINK's wall links round a circle of n vertices: each bend's view
+            // crosses O(n) cells); past its node budget the visibility-graph search,
+            // which gives the same path bit for bit (tests/it/reference.rs), takes
+            // over on the same mesh, with its own budget for broken meshes.
+            Err(PlanError::InvalidDecomposition(DecompositionError::RunawayExpansion {
+                ..
+            })) => visibility_on_mesh(&self.mesh, start, goal),
+            Err(e) => Err(e),
+        }
     }
 }
 
@@ -198,13 +209,17 @@ pub fn visibility_graph_shortest_path(
     goal: Point,
 ) -> Result<GlobalPath, PlanError> {
     check_finite(start, goal)?;
-    let mesh = Mesh::new(decomposition)?;
-    let nodes = Nodes::new(&mesh, start, goal)?;
-    let mut expander = Expander::new(&mesh);
+    visibility_on_mesh(&Mesh::new(decomposition)?, start, goal)
+}
+
+/// [`visibility_graph_shortest_path`] on a mesh already built.
+fn visibility_on_mesh(mesh: &Mesh<'_>, start: Point, goal: Point) -> Result<GlobalPath, PlanError> {
+    let nodes = Nodes::new(mesh, start, goal)?;
+    let mut expander = Expander::new(mesh);
     let path = astar(&nodes, &mut expander)?;
     let points: Vec<Point> = path.iter().map(|&v| nodes.position(v)).collect();
     let links = corridor_links(&nodes, &mut expander, &path)?;
-    Ok(assemble(decomposition, start, goal, points, links))
+    Ok(assemble(mesh.dec, start, goal, points, links))
 }
 
 /// A* over the lazily expanded reduced visibility graph: the node sequence from start

@@ -74,7 +74,9 @@ pub(crate) struct Cells {
     fan: Vec<View>,
     /// Point location: the buckets' grid and, per bucket, the cells whose boxes meet it.
     grid: Grid,
-    /// A budget of nodes per query that only a broken mesh exhausts.
+    /// A budget of nodes per query: eight per cell vertex. A broken mesh exhausts it,
+    /// and so do many thin cells round one obstacle, where the search hands over to
+    /// the visibility graph (`global.rs`).
     pub(super) cap: usize,
 }
 
@@ -153,7 +155,7 @@ impl Cells {
                 first: Vec::new(),
                 cells: Vec::new(),
             },
-            cap: total.saturating_mul(64).clamp(1 << 16, 1 << 26),
+            cap: total.saturating_mul(8).clamp(1 << 16, 1 << 24),
         };
         let bends: Vec<bool> = (0..mesh.corners.len()).map(|id| mesh.is_bend(id)).collect();
         for &c in &cells.original {

@@ -93,3 +93,30 @@ fn the_comparison_sees_bent_paths() {
     }
     assert!(bent >= 20, "only {bent} of 88 paths bend");
 }
+
+/// Round a circle of 2,000 vertices, MAKLINK's wall links make 2,000 thin cells, and
+/// Polyanya's cones multiply past its node budget (every bend on the arc sees across
+/// O(n) cells): the navigator hands over to the visibility graph instead of failing
+/// with "view cones did not stop", and gives its path exactly.
+#[test]
+fn a_path_round_a_2000_vertex_circle_is_found() {
+    use rcpso_geometry::{Bounds, Polygon, maklink};
+    let n = 2000;
+    let circle: Vec<Point> = (0..n)
+        .map(|i| {
+            let a = std::f64::consts::TAU * f64::from(i) / f64::from(n);
+            Point::new(500.0 + 400.0 * a.cos(), 500.0 + 400.0 * a.sin())
+        })
+        .collect();
+    let bounds = Bounds {
+        min: Point::new(0.0, 0.0),
+        max: Point::new(1000.0, 1000.0),
+    };
+    let dec = maklink::decompose(&bounds, &[Polygon::new(circle).unwrap()], &[]).unwrap();
+    let (s, g) = (Point::new(10.0, 10.0), Point::new(990.0, 990.0));
+    let new = Navigator::new(&dec).unwrap().shortest_path(s, g).unwrap();
+    let old = visibility_graph_shortest_path(&dec, s, g).unwrap();
+    assert_eq!(new.points, old.points);
+    assert_eq!(new.links, old.links);
+    assert!(new.points.len() > 100, "the path hugs the arc");
+}
