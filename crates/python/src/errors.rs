@@ -5,6 +5,7 @@
 
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
+use rcpso_formats::LoadError;
 use rcpso_plan::PlanningError;
 use rcpso_plan::geometry::maklink::MaklinkError;
 use rcpso_plan::geometry::map::{MapErrorKind, Place};
@@ -38,6 +39,30 @@ pub fn map_error(py: Python<'_>, e: &RustMapError) -> PyErr {
         value.setattr("line", e.line)?;
         value.setattr("obstacle", obstacle)?;
         value.setattr("vertex", vertex)?;
+        Ok(())
+    };
+    match set() {
+        Ok(()) => err,
+        Err(failure) => failure,
+    }
+}
+
+/// A map file's refusal: a `MapError` naming the file (with the line, obstacle and
+/// vertex of a TOML map's error), or a `RuntimeError` where the fault is ours.
+pub fn load_error(py: Python<'_>, e: &LoadError, file: &str) -> PyErr {
+    if let LoadError::Toml(m) = e {
+        return map_error(py, m);
+    }
+    if !e.is_input_fault() {
+        return PyRuntimeError::new_err(e.to_string());
+    }
+    let err = MapError::new_err(e.to_string());
+    let value = err.value(py);
+    let set = || -> PyResult<()> {
+        value.setattr("file", file)?;
+        value.setattr("line", py.None())?;
+        value.setattr("obstacle", py.None())?;
+        value.setattr("vertex", py.None())?;
         Ok(())
     };
     match set() {

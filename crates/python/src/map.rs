@@ -13,7 +13,9 @@ use rcpso_plan::geometry::{
     Bounds, Decomposition, LinkKind, Map, MapOptions, MapSpec, PinnedLink, Point,
 };
 
-use crate::errors::{maklink_error, map_error, point, value_error};
+use rcpso_formats::{Content, DecompositionChoice, Format, LoadError, LoadOptions, Source, load};
+
+use crate::errors::{load_error, maklink_error, map_error, point, value_error};
 
 /// The decompositions a map can be planned on.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -55,8 +57,9 @@ pub struct PyMap {
     pub(crate) map: Map,
     /// Whether start and goal were given (else a free point stands for both).
     pub(crate) endpoints: bool,
-    /// A navigation mesh's own cells.
-    pub(crate) cells: Option<Arc<Decomposition>>,
+    /// The parsed file, for maps from `Map.load` (its decompositions are the command
+    /// line's).
+    pub(crate) source: Option<Arc<Source>>,
     /// The repairs the loader made, as sentences.
     notes: Vec<String>,
     /// The `auto` decomposition, made once.
@@ -67,13 +70,13 @@ impl PyMap {
     pub(crate) fn new(
         map: Map,
         endpoints: bool,
-        cells: Option<Arc<Decomposition>>,
+        source: Option<Arc<Source>>,
         notes: Vec<String>,
     ) -> PyMap {
         PyMap {
             map,
             endpoints,
-            cells,
+            source,
             notes,
             auto: OnceLock::new(),
         }
@@ -98,18 +101,28 @@ impl PyMap {
     }
 
     fn decompose_now(&self, method: Method) -> PyResult<Arc<Decomposition>> {
+        if let Some(source) = &self.source {
+            let choice = match method {
+                Method::Auto => DecompositionChoice::Auto,
+                Method::Maklink => DecompositionChoice::Maklink,
+                Method::Cdt => DecompositionChoice::Cdt,
+                Method::Mesh => DecompositionChoice::Mesh,
+            };
+            return source
+                .decomposition(choice)
+                .map(Arc::new)
+                .map_err(|e| Python::attach(|py| load_error(py, &e, source.name())));
+        }
         let map = &self.map;
-        match (method, &self.cells) {
-            (Method::Auto | Method::Mesh, Some(d)) => Ok(d.clone()),
-            (Method::Mesh, None) => Err(value_error(
+        match method {
+            Method::Mesh => Err(value_error(
                 "decomposition \"mesh\" needs a navigation mesh (.mesh); this map has no cells of its own",
             )),
-            (Method::Auto, None) if !map.is_rectangular() => triangulate(map),
-            (Method::Auto | Method::Maklink, None) if map.is_rectangular() => {
+            Method::Auto if !map.is_rectangular() => triangulate(map),
+            Method::Auto | Method::Maklink => {
                 maklink(map).map(Arc::new).map_err(|e| maklink_error(&e))
             }
-            (Method::Maklink, _) => maklink(map).map(Arc::new).map_err(|e| maklink_error(&e)),
-            (Method::Auto | Method::Cdt, _) => triangulate(map),
+            Method::Cdt => triangulate(map),
         }
     }
 
@@ -248,8 +261,129 @@ impl PyMap {
         Ok(PyMap::new(loaded.map, true, None, notes))
     }
 
-    /// The map of normalized polygons (see `Map.from_polygons`, which takes lists,
-    /// numpy arrays and shapely geometries and calls this).
+    /// Loads a map file of any format the command line reads, chosen by the extension
+    /// unless `format` says (`"toml"`, `"mesh"`, `"map"`, `"yaml"`, `"geojson"`); a ROS
+    /// YAML's image is read beside it. `robot_radius` and `simplify` apply to `.map`,
+    /// `.yaml` and `.geojson` maps (a TOML file gives its own radius, a mesh's cells are
+    /// final), as `--robot-radius` and `--simplify` do. Raises `MapError` (with `file`,
+    /// `line`, `obstacle`, `vertex`) for a refused map, OSError for a file that cannot
+    /// be read.
+    #[staticmethod]
+    #[pyo3(signature = (path, format = None, *, robot_radius = None, simplify = None))]
+    fn load(
+        py: Python<'_>,
+        path: &Bound<'_, PyAny>,
+        format: Option<&str>,
+        robot_radius: Option<f64>,
+        simplify: Option<f64>,
+    ) -> PyResult<PyMap> {
+        let convert = py.import("rcpso._convert")?;
+        let (name, bytes): (String, Vec<u8>) = convert.call_method1("read", (path,))?.extract()?;
+        let format = match format {
+            Some(f) => Format::from_extension(f).ok_or_else(|| {
+                value_error(format!(
+                    "format {f:?}: expected \"toml\", \"mesh\", \"map\", \"yaml\" or \"geojson\""
+                ))
+            })?,
+            None => name
+                .rsplit_once('.')
+                .and_then(|(_, ext)| Format::from_extension(ext))
+                .ok_or_else(|| {
+                    value_error(format!(
+                        "{name}: cannot tell the map format from the file's extension (.toml, .mesh, .map, .yaml, .yml, .geojson): give format=\"toml\" (or mesh, map, yaml, geojson)"
+                    ))
+                })?,
+        };
+        let companion = match format
+            .companion(&name, &bytes)
+            .map_err(|e| load_error(py, &e, &name))?
+        {
+            Some(image) => Some(
+                convert
+                    .call_method1("read_beside", (&name, &image))?
+                    .extract::<Vec<u8>>()?,
+            ),
+            None => None,
+        };
+        let options = LoadOptions {
+            robot_radius,
+            simplify,
+        };
+        let (source, map, endpoints) = py
+            .detach(|| -> Result<_, LoadError> {
+                let source = load(format, &name, &bytes, companion.as_deref(), &options)?;
+                let endpoints = match source.content() {
+                    Content::Toml(_) => true,
+                    Content::Rings(r) => r.start.is_some() && r.goal.is_some(),
+                };
+                let map = if endpoints {
+                    source.map(None, None)?
+                } else {
+                    let p = source.free_point()?;
+                    source.map(Some(p), Some(p))?
+                };
+                Ok((source, map, endpoints))
+            })
+            .map_err(|e| load_error(py, &e, &name))?;
+        let notes = source.notes().iter().map(ToString::to_string).collect();
+        Ok(PyMap::new(map, endpoints, Some(Arc::new(source)), notes))
+    }
+
+    /// A map of polygon obstacles: `obstacles` a sequence of polygons (each a sequence
+    /// of `(x, y)`, a `(k, 2)` array, or a shapely polygon: anything with
+    /// `__geo_interface__`, whose exterior ring is taken), or one MultiPolygon or
+    /// GeometryCollection; `boundary` the free space's outer ring (any simple polygon),
+    /// else the walls of `bounds` `(xmin, ymin, xmax, ymax)`, else of the bounding box
+    /// of everything given grown by 5 % of its larger side and 3 robot radii. `start`
+    /// and `goal` are pairs or Point geometries (both or neither: without them, give
+    /// them to `plan` or `with_endpoints`). Obstacles are grown by `robot_radius` and
+    /// merged where they meet, exactly as a TOML map's are. Raises `MapError` naming the
+    /// obstacle and vertex, ValueError for input that is not polygons.
+    #[staticmethod]
+    #[pyo3(signature = (
+        obstacles, boundary = None, start = None, goal = None, robot_radius = 0.0, *,
+        bounds = None, name = None, pinned_links = Vec::new()
+    ))]
+    #[allow(clippy::too_many_arguments)]
+    fn from_polygons(
+        py: Python<'_>,
+        obstacles: &Bound<'_, PyAny>,
+        boundary: Option<&Bound<'_, PyAny>>,
+        start: Option<&Bound<'_, PyAny>>,
+        goal: Option<&Bound<'_, PyAny>>,
+        robot_radius: f64,
+        bounds: Option<(f64, f64, f64, f64)>,
+        name: Option<String>,
+        pinned_links: Vec<((f64, f64), (f64, f64))>,
+    ) -> PyResult<PyMap> {
+        let convert = py.import("rcpso._convert")?;
+        let obstacles = convert.call_method1("polygons", (obstacles,))?.extract()?;
+        let boundary = match boundary {
+            Some(b) => Some(convert.call_method1("ring", (b, "boundary"))?.extract()?),
+            None => None,
+        };
+        let mut ends = [None, None];
+        for (end, (what, given)) in ends.iter_mut().zip([("start", start), ("goal", goal)]) {
+            if let Some(p) = given {
+                *end = convert.call_method1("point", (p, what))?.extract()?;
+            }
+        }
+        PyMap::_from_arrays(
+            py,
+            obstacles,
+            boundary,
+            bounds,
+            ends[0],
+            ends[1],
+            robot_radius,
+            name,
+            pinned_links,
+            "<polygons>",
+        )
+    }
+
+    /// The map of normalized polygons (`Map.from_polygons` after converting its
+    /// arguments).
     #[staticmethod]
     #[pyo3(signature = (obstacles, boundary, bounds, start, goal, robot_radius, name, pinned_links, source))]
     #[allow(clippy::too_many_arguments)]
@@ -337,7 +471,7 @@ impl PyMap {
         Ok(PyMap {
             map,
             endpoints: true,
-            cells: self.cells.clone(),
+            source: self.source.clone(),
             notes: self.notes.clone(),
             auto: self
                 .auto
@@ -437,17 +571,22 @@ impl PyMap {
     fn __repr__(&self) -> String {
         let b = self.map.bounds();
         format!(
-            "Map(name={:?}, obstacles={}, bounds=({}, {}, {}, {}), start={:?}, goal={:?})",
+            "Map(name={:?}, obstacles={}, bounds=({}, {}, {}, {}), start={}, goal={})",
             self.map.name().unwrap_or(""),
             self.map.obstacles().len(),
             b.min.x,
             b.min.y,
             b.max.x,
             b.max.y,
-            self.start(),
-            self.goal()
+            pair(self.start()),
+            pair(self.goal())
         )
     }
+}
+
+/// `(x, y)` or `None`, as Python writes them.
+fn pair(p: Option<(f64, f64)>) -> String {
+    p.map_or("None".to_string(), |(x, y)| format!("({x:?}, {y:?})"))
 }
 
 /// The bounds of a map given without any: the bounding box of the obstacles, boundary,
