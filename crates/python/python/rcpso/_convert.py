@@ -40,30 +40,39 @@ def ring(obj: Any, what: str) -> np.ndarray:
     return np.ascontiguousarray(a)
 
 
+def _parts(geo: dict) -> List[Any]:
+    """The polygons of a geometry: itself, or a multi-geometry's or collection's."""
+    kind = geo.get("type")
+    if kind in ("Polygon", "LinearRing", "LineString"):
+        return [geo]
+    if kind == "MultiPolygon":
+        return [{"type": "Polygon", "coordinates": p} for p in geo["coordinates"]]
+    if kind == "GeometryCollection":
+        return [p for g in geo["geometries"] for p in _parts(_geo(g) or g)]
+    if kind == "FeatureCollection":
+        return [p for f in geo["features"] for p in _parts(_geo(f["geometry"]) or {})]
+    if kind == "Feature":
+        return _parts(_geo(geo["geometry"]) or {})
+    raise ValueError(f"obstacles: a {kind} geometry holds no polygons")
+
+
 def polygons(obj: Any) -> List[np.ndarray]:
-    """Obstacles: a sequence of rings or polygons, a MultiPolygon or a
-    GeometryCollection / FeatureCollection of polygons."""
+    """Obstacles, in order: a sequence of rings (sequences of ``(x, y)`` or ``(k, 2)``
+    arrays) or polygon geometries, a ``(n, k, 2)`` array, or a MultiPolygon,
+    GeometryCollection or FeatureCollection; multi-geometries in a sequence count one
+    obstacle per polygon."""
     geo = _geo(obj)
     if geo is not None:
-        kind = geo.get("type")
-        if kind == "Polygon":
-            return [ring(geo, "obstacle 0")]
-        if kind == "MultiPolygon":
-            return [
-                ring({"type": "Polygon", "coordinates": p}, f"obstacle {i}")
-                for i, p in enumerate(geo["coordinates"])
-            ]
-        if kind == "GeometryCollection":
-            return [ring(g, f"obstacle {i}") for i, g in enumerate(geo["geometries"])]
-        if kind == "FeatureCollection":
-            return [ring(f["geometry"], f"obstacle {i}") for i, f in enumerate(geo["features"])]
-        raise ValueError(f"obstacles: a {kind} geometry holds no polygons")
-    if isinstance(obj, np.ndarray) and obj.ndim == 3:
-        return [ring(r, f"obstacle {i}") for i, r in enumerate(obj)]
-    try:
-        items = list(obj)
-    except TypeError:
-        raise ValueError("obstacles: expected a sequence of polygons") from None
+        items: List[Any] = _parts(geo)
+    else:
+        try:
+            given = list(obj)
+        except TypeError:
+            raise ValueError("obstacles: expected a sequence of polygons") from None
+        items = []
+        for item in given:
+            g = _geo(item)
+            items.extend(_parts(g) if g is not None else [item])
     return [ring(r, f"obstacle {i}") for i, r in enumerate(items)]
 
 
