@@ -34,8 +34,14 @@ impl PythonCost<'_> {
         let py = self.cost.py();
         let outcome = (|| -> PyResult<()> {
             let result = self.cost.call1((x.into_pyarray(py),))?;
-            let numpy = py.import("numpy")?;
-            let array = numpy.call_method1("asarray", (result, "float64"))?;
+            // A float64 vector is taken as it is; anything else goes through
+            // numpy.asarray first.
+            let array = match result.cast::<PyArray1<f64>>() {
+                Ok(_) => result,
+                Err(_) => py
+                    .import("numpy")?
+                    .call_method1("asarray", (result, "float64"))?,
+            };
             let values: PyReadonlyArray1<'_, f64> = array.extract().map_err(|_| {
                 value_error(format!(
                     "the cost must return one number per row, shape ({},), got shape {}",
