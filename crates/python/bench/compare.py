@@ -2,7 +2,8 @@
 the same problems.
 
     python crates/python/bench/compare.py [--repeats 20] [--queries 20] [--bound 120]
-    python crates/python/bench/compare.py --smoke     # a few seconds: paper map only
+    python crates/python/bench/compare.py --part swarms   # or queries
+    python crates/python/bench/compare.py --smoke         # a few seconds: paper map only
 
 Swarms: the paper's corridor (the nine links of its Dijkstra path), 60 particles, 200
 iterations, c1 = c2 = 0.2, w = 0.28, bounds [0, 1]^9, the same numpy cost function for
@@ -274,14 +275,17 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=20)
     parser.add_argument("--queries", type=int, default=20)
     parser.add_argument("--bound", type=float, default=120.0)
+    parser.add_argument("--part", choices=["all", "swarms", "queries"], default="all")
     parser.add_argument("--smoke", action="store_true", help="paper map only, 3 repeats")
     args = parser.parse_args()
     if args.smoke:
         swarms(3)
         queries(5, 30.0, [None])
         return
-    swarms(args.repeats)
-    queries(args.queries, args.bound, [None, 250, 1000])
+    if args.part in ("all", "swarms"):
+        swarms(args.repeats)
+    if args.part in ("all", "queries"):
+        queries(args.queries, args.bound, [None, 250, 1000])
 
 
 if __name__ == "__main__":

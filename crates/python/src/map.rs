@@ -17,6 +17,9 @@ use rcpso_formats::{Content, DecompositionChoice, Format, LoadError, LoadOptions
 
 use crate::errors::{load_error, maklink_error, map_error, point, value_error};
 
+/// A pinned link's ends from Python: `((x, y), (x, y))`, `from` first.
+type LinkEnds = ((f64, f64), (f64, f64));
+
 /// The decompositions a map can be planned on.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Method {
@@ -80,6 +83,72 @@ impl PyMap {
             notes,
             auto: OnceLock::new(),
         }
+    }
+
+    /// The map of normalized polygons (`Map.from_polygons` after converting its
+    /// arguments).
+    #[allow(clippy::too_many_arguments)]
+    fn from_arrays(
+        py: Python<'_>,
+        obstacles: Vec<PyReadonlyArray2<'_, f64>>,
+        boundary: Option<PyReadonlyArray2<'_, f64>>,
+        bounds: Option<(f64, f64, f64, f64)>,
+        start: Option<(f64, f64)>,
+        goal: Option<(f64, f64)>,
+        robot_radius: f64,
+        name: Option<String>,
+        pinned_links: Vec<LinkEnds>,
+        source: &str,
+    ) -> PyResult<PyMap> {
+        let obstacles = obstacles
+            .iter()
+            .enumerate()
+            .map(|(i, a)| array_points(&format!("obstacle {i}"), a))
+            .collect::<PyResult<Vec<_>>>()?;
+        let boundary = boundary.map(|b| array_points("boundary", &b)).transpose()?;
+        let start = start.map(|s| point("start", s)).transpose()?;
+        let goal = goal.map(|g| point("goal", g)).transpose()?;
+        let bounds = match bounds {
+            Some((x0, y0, x1, y1)) => Bounds {
+                min: point("bounds", (x0, y0))?,
+                max: point("bounds", (x1, y1))?,
+            },
+            None => enclosing_bounds(&obstacles, boundary.as_deref(), start, goal, robot_radius)?,
+        };
+        let pinned_links = pinned_links
+            .into_iter()
+            .map(|(a, b)| {
+                Ok(PinnedLink {
+                    from: point("pinned link", a)?,
+                    to: point("pinned link", b)?,
+                })
+            })
+            .collect::<PyResult<Vec<_>>>()?;
+        let spec = MapSpec {
+            name,
+            start: start.or(goal).unwrap_or(bounds.min),
+            goal: goal.or(start).unwrap_or(bounds.min),
+            robot_radius,
+            bounds,
+            boundary,
+            obstacles,
+            pinned_links,
+        };
+        let endpoints = start.is_some() && goal.is_some();
+        if start.is_some() != goal.is_some() {
+            return Err(value_error("give both start and goal, or neither"));
+        }
+        let (map, notes) = py
+            .detach(|| {
+                if endpoints {
+                    Map::from_spec(&spec, source, &MapOptions::default())
+                        .map(|l| (l.map, l.notes.iter().map(ToString::to_string).collect()))
+                } else {
+                    validate_without_endpoints(&spec, source)
+                }
+            })
+            .map_err(|e| map_error(py, &e))?;
+        Ok(PyMap::new(map, endpoints, None, notes))
     }
 
     /// The decomposition `method` gives, as the command line makes it.
@@ -342,7 +411,7 @@ impl PyMap {
     #[staticmethod]
     #[pyo3(signature = (
         obstacles, boundary = None, start = None, goal = None, robot_radius = 0.0, *,
-        bounds = None, name = None, pinned_links = Vec::new()
+        bounds = None, name = None, pinned_links = None
     ))]
     #[allow(clippy::too_many_arguments)]
     fn from_polygons(
@@ -354,7 +423,7 @@ impl PyMap {
         robot_radius: f64,
         bounds: Option<(f64, f64, f64, f64)>,
         name: Option<String>,
-        pinned_links: Vec<((f64, f64), (f64, f64))>,
+        pinned_links: Option<Vec<LinkEnds>>,
     ) -> PyResult<PyMap> {
         let convert = py.import("rcpso._convert")?;
         let obstacles = convert.call_method1("polygons", (obstacles,))?.extract()?;
@@ -368,7 +437,7 @@ impl PyMap {
                 *end = convert.call_method1("point", (p, what))?.extract()?;
             }
         }
-        PyMap::_from_arrays(
+        PyMap::from_arrays(
             py,
             obstacles,
             boundary,
@@ -377,77 +446,9 @@ impl PyMap {
             ends[1],
             robot_radius,
             name,
-            pinned_links,
+            pinned_links.unwrap_or_default(),
             "<polygons>",
         )
-    }
-
-    /// The map of normalized polygons (`Map.from_polygons` after converting its
-    /// arguments).
-    #[staticmethod]
-    #[pyo3(signature = (obstacles, boundary, bounds, start, goal, robot_radius, name, pinned_links, source))]
-    #[allow(clippy::too_many_arguments)]
-    fn _from_arrays(
-        py: Python<'_>,
-        obstacles: Vec<PyReadonlyArray2<'_, f64>>,
-        boundary: Option<PyReadonlyArray2<'_, f64>>,
-        bounds: Option<(f64, f64, f64, f64)>,
-        start: Option<(f64, f64)>,
-        goal: Option<(f64, f64)>,
-        robot_radius: f64,
-        name: Option<String>,
-        pinned_links: Vec<((f64, f64), (f64, f64))>,
-        source: &str,
-    ) -> PyResult<PyMap> {
-        let obstacles = obstacles
-            .iter()
-            .enumerate()
-            .map(|(i, a)| array_points(&format!("obstacle {i}"), a))
-            .collect::<PyResult<Vec<_>>>()?;
-        let boundary = boundary.map(|b| array_points("boundary", &b)).transpose()?;
-        let start = start.map(|s| point("start", s)).transpose()?;
-        let goal = goal.map(|g| point("goal", g)).transpose()?;
-        let bounds = match bounds {
-            Some((x0, y0, x1, y1)) => Bounds {
-                min: point("bounds", (x0, y0))?,
-                max: point("bounds", (x1, y1))?,
-            },
-            None => enclosing_bounds(&obstacles, boundary.as_deref(), start, goal, robot_radius)?,
-        };
-        let pinned_links = pinned_links
-            .into_iter()
-            .map(|(a, b)| {
-                Ok(PinnedLink {
-                    from: point("pinned link", a)?,
-                    to: point("pinned link", b)?,
-                })
-            })
-            .collect::<PyResult<Vec<_>>>()?;
-        let spec = MapSpec {
-            name,
-            start: start.or(goal).unwrap_or(bounds.min),
-            goal: goal.or(start).unwrap_or(bounds.min),
-            robot_radius,
-            bounds,
-            boundary,
-            obstacles,
-            pinned_links,
-        };
-        let endpoints = start.is_some() && goal.is_some();
-        if start.is_some() != goal.is_some() {
-            return Err(value_error("give both start and goal, or neither"));
-        }
-        let (map, notes) = py
-            .detach(|| {
-                if endpoints {
-                    Map::from_spec(&spec, source, &MapOptions::default())
-                        .map(|l| (l.map, l.notes.iter().map(ToString::to_string).collect()))
-                } else {
-                    validate_without_endpoints(&spec, source)
-                }
-            })
-            .map_err(|e| map_error(py, &e))?;
-        Ok(PyMap::new(map, endpoints, None, notes))
     }
 
     /// The convex decomposition of the free space: `"auto"` (MAKLINK for a rectangular

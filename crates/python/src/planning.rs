@@ -76,7 +76,7 @@ pub fn inertia(
 ///   `c1`, `c2` (0.2), `inertia` (`"constant"`, `"linear"`, `"exponential"`), `w`
 ///   (0.28), `w_min`, `w_max`, `random_factors` (`"per-particle"` or
 ///   `"per-coordinate"`); settings the optimizer would ignore raise ValueError;
-/// - `max_work`: the work budget (10⁹ units); `with_global`: also compute the global
+/// - `max_work`: the work budget (None: 10⁹ units); `with_global`: also compute the global
 ///   optimum.
 ///
 /// Returns a `PlanResult`. Raises `MapError`, `NoPathError` or `ValueError`.
@@ -85,7 +85,7 @@ pub fn inertia(
     map, optimizer = "rcpso", corridor = "dijkstra", seed = None, *, decomposition = None,
     start = None, goal = None, particles = None, iterations = None, c1 = None, c2 = None,
     inertia = None, w = None, w_min = None, w_max = None, random_factors = None,
-    max_work = DEFAULT_MAX_WORK, with_global = false
+    max_work = None, with_global = false
 ))]
 #[allow(clippy::too_many_arguments)]
 pub fn plan(
@@ -106,7 +106,7 @@ pub fn plan(
     w_min: Option<f64>,
     w_max: Option<f64>,
     random_factors: Option<String>,
-    max_work: u64,
+    max_work: Option<u64>,
     with_global: bool,
 ) -> PyResult<PlanResult> {
     let algorithm = match optimizer {
@@ -129,7 +129,7 @@ pub fn plan(
             )));
         }
     };
-    let swarm_given: Vec<&str> = [
+    let swarm_given = given(&[
         ("c1", c1.is_some()),
         ("c2", c2.is_some()),
         ("inertia", inertia.is_some()),
@@ -137,20 +137,12 @@ pub fn plan(
         ("w_min", w_min.is_some()),
         ("w_max", w_max.is_some()),
         ("random_factors", random_factors.is_some()),
-    ]
-    .iter()
-    .filter(|(_, given)| *given)
-    .map(|(name, _)| *name)
-    .collect();
-    let stochastic_given: Vec<&str> = [
+    ]);
+    let stochastic_given = given(&[
         ("seed", seed.is_some()),
         ("particles", particles.is_some()),
         ("iterations", iterations.is_some()),
-    ]
-    .iter()
-    .filter(|(_, given)| *given)
-    .map(|(name, _)| *name)
-    .collect();
+    ]);
     match algorithm {
         Algorithm::Exact if !(swarm_given.is_empty() && stochastic_given.is_empty()) => {
             return Err(value_error(format!(
@@ -171,7 +163,7 @@ pub fn plan(
         algorithm,
         seed: seed.unwrap_or(0),
         with_global,
-        max_work,
+        max_work: max_work.unwrap_or(DEFAULT_MAX_WORK),
         ..PlanSettings::default()
     };
     let iterations = iterations.unwrap_or(200);
@@ -205,6 +197,15 @@ pub fn plan(
         .detach(|| rcpso_plan::plan(&m, &d, &s))
         .map_err(|e| planning_error(py, &e))?;
     Ok(PlanResult { record })
+}
+
+/// The names of the settings that were given.
+fn given(settings: &[(&'static str, bool)]) -> Vec<&'static str> {
+    settings
+        .iter()
+        .filter(|(_, given)| *given)
+        .map(|(name, _)| *name)
+        .collect()
 }
 
 /// What a planning run found: the optimizer's path, the Dijkstra path, the corridor's

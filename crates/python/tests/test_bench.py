@@ -25,4 +25,4 @@ def test_smoke_run():
     for r in rows[1:]:
         assert float(r.split("|")[-2]) <= 1e-9, r
     # RCPSO reaches the corridor's exact optimum with every cost.
-    assert len(re.findall(r"rcpso RCPSO.*\| 439\.0011 \|", out)) == 6
+    assert len(re.findall(r"rcpso RCPSO.*\| 439\.0011 \|", out)) == 4

@@ -62,7 +62,7 @@ class Map:
         *,
         bounds: Optional[Tuple[float, float, float, float]] = None,
         name: Optional[str] = None,
-        pinned_links: Sequence[Tuple[Point, Point]] = (),
+        pinned_links: Optional[Sequence[Tuple[Point, Point]]] = None,
     ) -> "Map": ...
     def decompose(self, method: str = "auto") -> Decomposition: ...
     def with_endpoints(self, start: Point, goal: Point) -> "Map": ...
@@ -131,7 +131,7 @@ def plan(
     w_min: Optional[float] = None,
     w_max: Optional[float] = None,
     random_factors: Optional[str] = None,
-    max_work: int = 1_000_000_000,
+    max_work: Optional[int] = None,
     with_global: bool = False,
 ) -> PlanResult: ...
 
