@@ -23,8 +23,10 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 import signal
 import statistics
+import tempfile
 import time
 from typing import Callable, List, Optional, Sequence, Tuple
 
@@ -105,6 +107,18 @@ def swarm_table(title: str, runs: dict, repeats: int) -> None:
 
 
 def swarms(repeats: int) -> None:
+    # pyswarms' reporter writes report.log into the working directory (from its import
+    # on): keep it out of the caller's.
+    here = os.getcwd()
+    with tempfile.TemporaryDirectory() as scratch:
+        os.chdir(scratch)
+        try:
+            swarms_here(repeats)
+        finally:
+            os.chdir(here)
+
+
+def swarms_here(repeats: int) -> None:
     import logging
 
     from pyswarms.single import GlobalBestPSO

@@ -1,6 +1,7 @@
 """The benchmark script's smoke mode runs (so that it does not rot) and its peers agree
 with rcpso's lengths on the paper map."""
 
+import importlib.util
 import re
 import subprocess
 import sys
@@ -9,15 +10,17 @@ import pytest
 
 from conftest import ROOT
 
-for peer in ["pyswarms", "pyvisgraph", "extremitypathfinder"]:
-    pytest.importorskip(peer)
+# Not imported here: pyswarms sets up logging into report.log on import.
+MISSING = [p for p in ["pyswarms", "pyvisgraph", "extremitypathfinder"] if importlib.util.find_spec(p) is None]
 
 
-def test_smoke_run():
+@pytest.mark.skipif(bool(MISSING), reason=f"not installed: {MISSING}")
+def test_smoke_run(tmp_path):
     out = subprocess.run(
         [sys.executable, str(ROOT / "crates/python/bench/compare.py"), "--smoke"],
-        check=True, capture_output=True, text=True, timeout=300,
+        check=True, capture_output=True, text=True, timeout=300, cwd=tmp_path,
     ).stdout
+    assert not (tmp_path / "report.log").exists()
     assert "pyswarms GlobalBestPSO" in out and "built-in cost" in out
     rows = [l for l in out.splitlines() if l.startswith("| paper (6 obstacles) |")]
     assert [r.split("|")[2].strip().split(" ")[0] for r in rows] == ["rcpso", "pyvisgraph", "extremitypathfinder"]
