@@ -10,7 +10,9 @@ use pyo3::prelude::*;
 use rcpso_plan::CorridorProblem;
 use rcpso_plan::geometry::Point;
 use rcpso_plan::graph::Corridor;
-use rcpso_plan::optimizer::{Inertia, Iteration, Observer, Problem, PsoConfig, pso as run_pso};
+use rcpso_plan::optimizer::{
+    Inertia, Iteration, MAX_ELEMENTS, Observer, Problem, PsoConfig, pso as run_pso,
+};
 
 use crate::errors::{point, value_error};
 use crate::planning::random_factors;
@@ -283,6 +285,12 @@ pub fn pso(
     config.validate().map_err(|e| value_error(e.to_string()))?;
     if dimensions == 0 {
         return Err(value_error("dimensions must be at least 1"));
+    }
+    // Refused before the bounds are allocated: the swarm would refuse it anyway.
+    if dimensions.saturating_mul(n_particles) > MAX_ELEMENTS {
+        return Err(value_error(format!(
+            "n_particles × dimensions = {n_particles} × {dimensions} is too large: at most {MAX_ELEMENTS}"
+        )));
     }
     let lower = bound_vector("lower bound", &bounds.0, dimensions)?;
     let upper = bound_vector("upper bound", &bounds.1, dimensions)?;

@@ -117,6 +117,7 @@ def test_optimizer_arguments_and_cost_errors():
         {"n_particles": 0},
         {"w": float("inf")},
         {"dimensions": 0},
+        {"dimensions": 10**9},
         {"bounds": ([0, 0], [1, 1, 1])},
         {"bounds": (1.0, 0.0)},
     ]:
