@@ -74,6 +74,13 @@ enum Command {
     /// "no_path", "median_us", "p99_us"}}.
     #[command(after_help = MAP_HELP)]
     Scen(cmd::scen::Args),
+    /// Serve the web planner: a page to draw maps and watch the algorithms, and its HTTP
+    /// API (JSON; documented at /api/openapi.json).
+    ///
+    /// Loopback by default. Limits: request bodies up to 8 MiB (413 beyond), runs over
+    /// --max-work refused (422), --workers runs at once and --queue waiting (503 beyond),
+    /// --time-limit per request (503 after it).
+    Serve(cmd::serve::Args),
 }
 
 /// An error with the exit status it calls for.
@@ -122,6 +129,7 @@ fn main() -> ExitCode {
         Command::Maklink(args) => cmd::maklink::run(args),
         Command::Generate(args) => cmd::generate::run(args),
         Command::Scen(args) => cmd::scen::run(args),
+        Command::Serve(args) => cmd::serve::run(args),
         Command::Plan(args) => match matches.subcommand_matches("plan") {
             Some(given) => cmd::plan::run(args, given),
             None => Err(Failure::Internal(anyhow::anyhow!("no matches for `plan`"))),

@@ -14,6 +14,8 @@ use std::fmt::Write as _;
 
 use rcpso_geometry::{Bounds, Decomposition, Map, Point};
 
+use crate::record::PlanRecord;
+
 use axes::Ticks;
 use labels::{LabelBox, Px, Scene};
 use xml::escape;
@@ -107,6 +109,30 @@ impl<'a> MapFigure<'a> {
             figure.outlines(outlines)
         } else {
             figure
+        }
+    }
+
+    /// The paper's Fig. 4 of a planning run (what `rcpso plan --svg` draws): the map, its
+    /// links, the Dijkstra path dashed, the optimizer's path solid and, if the record has
+    /// it, the global optimum; titled with the map's name, the optimizer and the corridor.
+    pub fn of_plan(map: &Map, decomposition: &'a Decomposition, record: &PlanRecord) -> Self {
+        let name = map.name().unwrap_or("map");
+        let r = record;
+        let figure = MapFigure::of_map(map, decomposition)
+            .title(format!(
+                "{name}: {} in the {} corridor",
+                r.optimizer.label(),
+                r.corridor.label()
+            ))
+            .midpoints(false)
+            .dijkstra_path(r.dijkstra.points.clone(), r.dijkstra.length)
+            .optimized_path(
+                r.result.points.clone(),
+                format!("{}: {:.4}", r.optimizer.label(), r.result.length),
+            );
+        match &r.global {
+            Some(g) => figure.global_path(g.points.clone(), g.length),
+            None => figure,
         }
     }
 

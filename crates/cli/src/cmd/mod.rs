@@ -5,6 +5,7 @@ pub(crate) mod generate;
 pub(crate) mod maklink;
 pub(crate) mod plan;
 pub(crate) mod scen;
+pub(crate) mod serve;
 
 use std::path::Path;
 

@@ -7,7 +7,6 @@ use clap::parser::ValueSource;
 use clap::{ArgMatches, ValueEnum};
 use rcpso_plan::MapFigure;
 use rcpso_plan::PlanningError;
-use rcpso_plan::geometry::{Decomposition, Map};
 use rcpso_plan::graph::PlanError;
 use rcpso_plan::optimizer::inertia::{DEFAULT_W_MAX, DEFAULT_W_MIN, PAPER_W};
 use rcpso_plan::optimizer::{Inertia, RandomFactors};
@@ -266,7 +265,7 @@ pub(crate) fn run(args: Args, given: &ArgMatches) -> Result<(), Failure> {
                 ""
             }
         );
-        super::write_file(svg, &figure(&map, &d, &record), &what)?;
+        super::write_file(svg, &MapFigure::of_plan(&map, &d, &record).to_svg(), &what)?;
     }
     if args.json {
         let mut text = serde_json::to_string(&record)?;
@@ -275,26 +274,6 @@ pub(crate) fn run(args: Args, given: &ArgMatches) -> Result<(), Failure> {
     } else {
         emit(&summary(&record, &Decimals::new(&map.bounds()))?)
     }
-}
-
-fn figure(map: &Map, d: &Decomposition, r: &PlanRecord) -> String {
-    let name = map.name().unwrap_or("map");
-    let mut f = MapFigure::of_map(map, d)
-        .title(format!(
-            "{name}: {} in the {} corridor",
-            r.optimizer.label(),
-            r.corridor.label()
-        ))
-        .midpoints(false)
-        .dijkstra_path(r.dijkstra.points.clone(), r.dijkstra.length)
-        .optimized_path(
-            r.result.points.clone(),
-            format!("{}: {:.4}", r.optimizer.label(), r.result.length),
-        );
-    if let Some(g) = &r.global {
-        f = f.global_path(g.points.clone(), g.length);
-    }
-    f.to_svg()
 }
 
 fn summary(r: &PlanRecord, n: &Decimals) -> Result<String, std::fmt::Error> {

@@ -1,0 +1,305 @@
+//! Requests: the body read and parsed, the map validated and decomposed, the settings
+//! checked against the server's budget.
+
+use axum::body::Bytes;
+use axum::extract::rejection::BytesRejection;
+use axum::http::{HeaderMap, StatusCode, header};
+use rcpso_plan::geometry::maklink::maklink;
+use rcpso_plan::geometry::map::{MapOptions, MapSpec};
+use rcpso_plan::geometry::{Decomposition, Map, Point};
+use rcpso_plan::optimizer::inertia::{DEFAULT_W_MAX, DEFAULT_W_MIN, PAPER_W};
+use rcpso_plan::optimizer::{Inertia, RandomFactors};
+use rcpso_plan::{Algorithm, CorridorChoice, PlanSettings};
+use serde::Deserialize;
+use serde_json::Value;
+
+use crate::error::ApiError;
+
+/// The name of the map "file" in messages, as the command line names a file.
+pub const SOURCE: &str = "request";
+
+/// Which convex decomposition of the free space to plan on.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum DecompositionChoice {
+    /// MAKLINK for a rectangular map, a triangulation otherwise.
+    #[default]
+    Auto,
+    /// The paper's MAKLINK links (rectangular maps only).
+    Maklink,
+    /// A constrained Delaunay triangulation of the free space.
+    Cdt,
+}
+
+/// One query of `POST /api/scen`.
+#[derive(Clone, Copy, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Query {
+    /// Where it starts.
+    pub start: Point,
+    /// Where it ends.
+    pub goal: Point,
+}
+
+/// Every request's body (each endpoint reads the fields it documents).
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Request {
+    /// The map: its TOML text (a string) or its JSON (a `MapSpec` object).
+    pub map: Value,
+    /// Start, overriding the map's.
+    #[serde(default)]
+    pub start: Option<Point>,
+    /// Goal, overriding the map's.
+    #[serde(default)]
+    pub goal: Option<Point>,
+    /// The decomposition.
+    #[serde(default)]
+    pub decomposition: DecompositionChoice,
+    /// The planning settings (`plan`, `figure`, `run`).
+    #[serde(default)]
+    pub settings: Settings,
+    /// `plan`: also answer what the page draws (decomposition, network, exact path).
+    #[serde(default)]
+    pub view: bool,
+    /// `scen`: the queries.
+    #[serde(default)]
+    pub queries: Vec<Query>,
+}
+
+/// The inertia schedules, by the command line's names.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum InertiaName {
+    /// ω = `w`.
+    #[default]
+    Constant,
+    /// Eq. 10.
+    Linear,
+    /// Eq. 11.
+    Exponential,
+}
+
+/// How many random factors Eq. 1 draws, by the command line's names.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FactorsName {
+    /// A pair per particle and iteration (the paper's).
+    #[default]
+    PerParticle,
+    /// A pair per coordinate.
+    PerCoordinate,
+}
+
+/// The settings of `rcpso plan`, by its flags' names; absent ones take its defaults.
+#[derive(Clone, Copy, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Settings {
+    /// `rcpso`, `pso`, `acs` or `exact`.
+    pub optimizer: Algorithm,
+    /// `dijkstra` or `global`.
+    pub corridor: CorridorChoice,
+    /// The optimizer's seed.
+    pub seed: u64,
+    /// Swarm size or ants.
+    pub particles: Option<usize>,
+    /// Iterations (default 200).
+    pub iterations: Option<usize>,
+    /// c1 (default 0.2).
+    pub c1: Option<f64>,
+    /// c2 (default 0.2).
+    pub c2: Option<f64>,
+    /// The inertia schedule.
+    pub inertia: InertiaName,
+    /// Constant inertia (default 0.28).
+    pub w: Option<f64>,
+    /// ω_min of the schedules.
+    pub w_min: Option<f64>,
+    /// ω_max of the schedules.
+    pub w_max: Option<f64>,
+    /// Random factors of Eq. 1.
+    pub random_factors: FactorsName,
+    /// The work budget (at most the server's).
+    pub max_work: Option<u64>,
+    /// Also the global optimum.
+    pub global: bool,
+}
+
+impl Settings {
+    /// The planning settings, with the server's budget `max_work` where the request
+    /// asks for none.
+    ///
+    /// # Errors
+    /// 422 when the request asks for a larger budget than the server's.
+    pub fn plan_settings(&self, max_work: u64) -> Result<PlanSettings, ApiError> {
+        let budget = match self.max_work {
+            Some(asked) if asked > max_work => {
+                return Err(ApiError::unprocessable(format!(
+                    "request: max_work {asked} is over this server's budget of {max_work} work units"
+                )));
+            }
+            Some(asked) => asked,
+            None => max_work,
+        };
+        let mut s = PlanSettings {
+            corridor: self.corridor,
+            algorithm: self.optimizer,
+            seed: self.seed,
+            with_global: self.global,
+            max_work: budget,
+            ..PlanSettings::default()
+        };
+        let iterations = self.iterations.unwrap_or(s.pso.iterations);
+        s.pso.iterations = iterations;
+        s.acs.iterations = iterations;
+        s.pso.c1 = self.c1.unwrap_or(s.pso.c1);
+        s.pso.c2 = self.c2.unwrap_or(s.pso.c2);
+        let (w_min, w_max) = (
+            self.w_min.unwrap_or(DEFAULT_W_MIN),
+            self.w_max.unwrap_or(DEFAULT_W_MAX),
+        );
+        s.pso.inertia = match self.inertia {
+            InertiaName::Constant => Inertia::Constant {
+                w: self.w.unwrap_or(PAPER_W),
+            },
+            InertiaName::Linear => Inertia::Linear { w_min, w_max },
+            InertiaName::Exponential => Inertia::Exponential { w_min, w_max },
+        };
+        s.pso.random_factors = match self.random_factors {
+            FactorsName::PerParticle => RandomFactors::PerParticle,
+            FactorsName::PerCoordinate => RandomFactors::PerCoordinate,
+        };
+        if let Some(n) = self.particles {
+            s.pso.particles = n;
+            s.acs.ants = n;
+        }
+        Ok(s)
+    }
+}
+
+/// The body as a [`Request`]: JSON, or a TOML map alone (`Content-Type:
+/// application/toml` or `text/plain`).
+///
+/// # Errors
+/// 413 for a body over `max_body` bytes, 400 for one that is not UTF-8 or not the
+/// JSON of a request (serde_json's message, with line and column).
+pub fn parse(
+    headers: &HeaderMap,
+    body: Result<Bytes, BytesRejection>,
+    max_body: usize,
+) -> Result<Request, ApiError> {
+    let body = body.map_err(|e| match e.status() {
+        StatusCode::PAYLOAD_TOO_LARGE => ApiError::new(
+            StatusCode::PAYLOAD_TOO_LARGE,
+            "too_large",
+            format!("request: the body is over the limit of {max_body} bytes"),
+        ),
+        status => ApiError::new(status, "bad_request", format!("request: {}", e.body_text())),
+    })?;
+    let content_type = headers
+        .get(header::CONTENT_TYPE)
+        .and_then(|v| v.to_str().ok())
+        .unwrap_or("application/json")
+        .to_ascii_lowercase();
+    if content_type.starts_with("application/toml") || content_type.starts_with("text/plain") {
+        let text = std::str::from_utf8(&body)
+            .map_err(|e| ApiError::bad_request(format!("{SOURCE}: not UTF-8 text ({e})")))?;
+        return Ok(Request {
+            map: Value::String(text.to_owned()),
+            start: None,
+            goal: None,
+            decomposition: DecompositionChoice::Auto,
+            settings: Settings::default(),
+            view: false,
+            queries: Vec::new(),
+        });
+    }
+    serde_json::from_slice(&body).map_err(|e| ApiError::bad_request(format!("{SOURCE}: {e}")))
+}
+
+/// A validated map and the loader's repair notes.
+#[derive(Clone, Debug)]
+pub struct Loaded {
+    /// The map (with the request's start and goal).
+    pub map: Map,
+    /// What the loader repaired, as the command line says it on stderr.
+    pub notes: Vec<String>,
+    /// The map as written.
+    pub spec: MapSpec,
+}
+
+/// The request's map, validated as the command line validates a file called `request`.
+///
+/// # Errors
+/// 400 with the loader's message (line, obstacle, vertex).
+pub fn load_map(request: &Request) -> Result<Loaded, ApiError> {
+    let options = MapOptions::default();
+    let bad = |e: &dyn std::fmt::Display| ApiError::bad_request(e.to_string());
+    let (loaded, spec) = match &request.map {
+        Value::String(text) => (
+            Map::from_toml_str(text, SOURCE, &options).map_err(|e| bad(&e))?,
+            MapSpec::from_toml_str(text, SOURCE).map_err(|e| bad(&e))?,
+        ),
+        Value::Object(_) => {
+            let spec: MapSpec = serde_json::from_value(request.map.clone())
+                .map_err(|e| ApiError::bad_request(format!("{SOURCE}: map: {e}")))?;
+            (
+                Map::from_spec(&spec, SOURCE, &options).map_err(|e| bad(&e))?,
+                spec,
+            )
+        }
+        other => {
+            return Err(ApiError::bad_request(format!(
+                "{SOURCE}: map: expected the map's TOML text (a string) or its JSON (an object), found {}",
+                kind_of(other)
+            )));
+        }
+    };
+    let mut map = loaded.map;
+    if request.start.is_some() || request.goal.is_some() {
+        let start = request.start.unwrap_or(map.start());
+        let goal = request.goal.unwrap_or(map.goal());
+        map = map.with_endpoints(start, goal).map_err(|e| bad(&e))?;
+    }
+    Ok(Loaded {
+        map,
+        notes: loaded.notes.iter().map(ToString::to_string).collect(),
+        spec,
+    })
+}
+
+fn kind_of(v: &Value) -> &'static str {
+    match v {
+        Value::Null => "null",
+        Value::Bool(_) => "a boolean",
+        Value::Number(_) => "a number",
+        Value::String(_) => "a string",
+        Value::Array(_) => "an array",
+        Value::Object(_) => "an object",
+    }
+}
+
+/// The decomposition the request asks for.
+///
+/// # Errors
+/// 400 for MAKLINK on a map that is not rectangular or with invalid pinned links; 500
+/// when a decomposition fails on a valid map.
+pub fn decompose(map: &Map, choice: DecompositionChoice) -> Result<Decomposition, ApiError> {
+    let triangulate = || {
+        let space = map.free_space().ok_or_else(|| {
+            ApiError::internal(format!(
+                "{SOURCE}: the map has no free space to triangulate"
+            ))
+        })?;
+        Decomposition::triangulate(&space).map_err(|e| {
+            ApiError::internal(format!("{SOURCE}: cannot triangulate the free space: {e}"))
+        })
+    };
+    match choice {
+        DecompositionChoice::Auto if !map.is_rectangular() => triangulate(),
+        DecompositionChoice::Auto | DecompositionChoice::Maklink => {
+            maklink(map).map_err(|e| ApiError::maklink(&e))
+        }
+        DecompositionChoice::Cdt => triangulate(),
+    }
+}
