@@ -100,7 +100,7 @@ pub fn router(config: Config) -> Router {
     let max_body = config.max_body;
     let limits = Limits::new(config.workers, config.queue, config.time_limit);
     let state: State = Arc::new(AppState { config, limits });
-    Router::new()
+    let routes = Router::new()
         .route("/", get(assets::index))
         .route("/app.js", get(assets::script))
         .route("/style.css", get(assets::style))
@@ -115,13 +115,17 @@ pub fn router(config: Config) -> Router {
         .route("/api/run", post(stream::run))
         .fallback(api::not_found)
         .method_not_allowed_fallback(api::method_not_allowed)
-        .with_state(state)
-        // Bodies are read as bytes by the handlers, which answer an oversized one 413
-        // with a JSON error; the limit is this one.
-        .layer(DefaultBodyLimit::max(max_body))
-        .layer(tower_http::catch_panic::CatchPanicLayer::custom(
-            error::panic_response,
-        ))
+        .with_state(state);
+    layered(routes, max_body)
+}
+
+/// The middleware of [`router`] around `routes`: the body limit (`max_body` bytes;
+/// handlers read bodies as bytes and answer an oversized one 413 with a JSON error) and
+/// the panic catcher (500, logged).
+pub fn layered(routes: Router, max_body: usize) -> Router {
+    routes.layer(DefaultBodyLimit::max(max_body)).layer(
+        tower_http::catch_panic::CatchPanicLayer::custom(error::panic_response),
+    )
 }
 
 /// Serves [`router`] on `addr` until Ctrl-C.
