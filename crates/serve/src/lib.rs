@@ -167,6 +167,7 @@ pub fn run(addr: SocketAddr, config: Config) -> anyhow::Result<()> {
 }
 
 /// One line on stderr, prefixed `rcpso serve:`.
+#[allow(clippy::print_stderr)]
 pub fn log(line: &str) {
     // tidy: allow(print) the server's log
     eprintln!("rcpso serve: {line}");

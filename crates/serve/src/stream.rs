@@ -225,7 +225,7 @@ fn replay(
             e: it.e,
             d: it.d,
             best_position: it.best_position,
-            positions: (it.iteration % stride == 0 && !positions.is_empty())
+            positions: (it.iteration.is_multiple_of(stride) && !positions.is_empty())
                 .then_some(positions.as_slice()),
         };
         if tx.blocking_send(event("iteration", &data)).is_err() {
