@@ -177,6 +177,27 @@ impl Settings {
     }
 }
 
+/// The 413 for a request whose `Content-Length` is over `max_body` bytes (answered
+/// before the body is read), if it is.
+pub fn declared_too_large(headers: &HeaderMap, max_body: usize) -> Option<ApiError> {
+    let declared: u64 = headers
+        .get(header::CONTENT_LENGTH)?
+        .to_str()
+        .ok()?
+        .trim()
+        .parse()
+        .ok()?;
+    (declared > max_body as u64).then(|| too_large(max_body))
+}
+
+fn too_large(max_body: usize) -> ApiError {
+    ApiError::new(
+        StatusCode::PAYLOAD_TOO_LARGE,
+        "too_large",
+        format!("request: the body is over the limit of {max_body} bytes"),
+    )
+}
+
 /// The body as a [`Request`]: JSON, or a TOML map alone (`Content-Type:
 /// application/toml` or `text/plain`).
 ///
@@ -189,11 +210,7 @@ pub fn parse(
     max_body: usize,
 ) -> Result<Request, ApiError> {
     let body = body.map_err(|e| match e.status() {
-        StatusCode::PAYLOAD_TOO_LARGE => ApiError::new(
-            StatusCode::PAYLOAD_TOO_LARGE,
-            "too_large",
-            format!("request: the body is over the limit of {max_body} bytes"),
-        ),
+        StatusCode::PAYLOAD_TOO_LARGE => too_large(max_body),
         status => ApiError::new(status, "bad_request", format!("request: {}", e.body_text())),
     })?;
     let content_type = headers

@@ -40,6 +40,7 @@ use std::time::Duration;
 use anyhow::Context as _;
 use axum::Router;
 use axum::extract::DefaultBodyLimit;
+use axum::response::IntoResponse as _;
 use axum::routing::{get, post};
 
 pub use error::ApiError;
@@ -119,13 +120,24 @@ pub fn router(config: Config) -> Router {
     layered(routes, max_body)
 }
 
-/// The middleware of [`router`] around `routes`: the body limit (`max_body` bytes;
-/// handlers read bodies as bytes and answer an oversized one 413 with a JSON error) and
-/// the panic catcher (500, logged).
+/// The middleware of [`router`] around `routes`: the body limit (`max_body` bytes: a
+/// request whose `Content-Length` says more is answered 413 before its body is read;
+/// handlers read bodies as bytes and answer one that turns out larger 413 too, both
+/// with a JSON error) and the panic catcher (500, logged).
 pub fn layered(routes: Router, max_body: usize) -> Router {
-    routes.layer(DefaultBodyLimit::max(max_body)).layer(
-        tower_http::catch_panic::CatchPanicLayer::custom(error::panic_response),
-    )
+    routes
+        .layer(DefaultBodyLimit::max(max_body))
+        .layer(axum::middleware::from_fn(
+            move |request: axum::extract::Request, next: axum::middleware::Next| async move {
+                match input::declared_too_large(request.headers(), max_body) {
+                    Some(refusal) => refusal.into_response(),
+                    None => next.run(request).await,
+                }
+            },
+        ))
+        .layer(tower_http::catch_panic::CatchPanicLayer::custom(
+            error::panic_response,
+        ))
 }
 
 /// Serves [`router`] on `addr` until Ctrl-C.

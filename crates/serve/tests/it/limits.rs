@@ -35,6 +35,18 @@ async fn a_body_over_8_mib_is_refused_with_413() {
         let message = answer.error(StatusCode::PAYLOAD_TOO_LARGE, "too_large");
         assert!(message.contains("8388608 bytes"), "{path}: {message}");
     }
+    // A Content-Length over the limit is refused before the body is read.
+    let request = axum::http::Request::builder()
+        .method(Method::POST)
+        .uri("/api/plan")
+        .header("content-type", "application/json")
+        .header("content-length", "9437184")
+        .body(axum::body::Body::from("{"))
+        .unwrap();
+    let response = tower::ServiceExt::oneshot(app.clone(), request)
+        .await
+        .unwrap();
+    assert_eq!(response.status(), StatusCode::PAYLOAD_TOO_LARGE);
     // Just under the limit is read (and refused for what it says, not its size).
     body.truncate(8 * 1024 * 1024 - 2);
     body.extend_from_slice(b"\"}");
