@@ -83,15 +83,36 @@ async function loadBundled(name) {
   }
 }
 
-async function openFile(file) {
+// A map file of any format the command line reads; a ROS map is its .yaml and its image,
+// chosen together.
+async function openFiles(files) {
+  const extension = (f) => f.name.slice(f.name.lastIndexOf('.') + 1).toLowerCase();
+  const file = files.find((f) => ['toml', 'json', 'mesh', 'map', 'yaml', 'yml', 'geojson'].includes(extension(f)));
+  if (!file) { setStatus('Choose a .toml, .json, .mesh, .map, .geojson file, or a .yaml with its image.', true); return; }
   const text = await file.text();
-  let map = text;
-  if (file.name.endsWith('.json')) {
-    try { map = JSON.parse(text); } catch (e) { setStatus(`${file.name}: ${e.message}`, true); return; }
+  const format = extension(file);
+  const body = { map: text };
+  if (format === 'json') {
+    try { body.map = JSON.parse(text); } catch (e) { setStatus(`${file.name}: ${e.message}`, true); return; }
+  } else if (format !== 'toml') {
+    body.format = format;
+    const radius = Number($('radius').value);
+    if (format !== 'mesh' && radius > 0) body.robot_radius = radius;
+    if (format === 'yaml' || format === 'yml') {
+      const image = files.find((f) => f !== file);
+      if (!image) { setStatus(`${file.name}: choose its image (PGM or PNG) together with it.`, true); return; }
+      const bytes = new Uint8Array(await image.arrayBuffer());
+      let binary = '';
+      for (let k = 0; k < bytes.length; k += 0x8000) binary += String.fromCharCode(...bytes.subarray(k, k + 0x8000));
+      body.image = btoa(binary);
+    }
   }
   try {
-    const { data } = await api('/api/check', { map });
-    setMap(data.spec, `Opened ${file.name}${data.notes.length ? ': ' + data.notes.join('; ') : ''}`);
+    const { data } = await api('/api/check', body);
+    const spec = data.spec;
+    // A map without start and goal (a mesh, a grid) gets them where the server found free space.
+    spec.start = data.start; spec.goal = data.goal;
+    setMap(spec, `Opened ${file.name}${data.notes.length ? ': ' + data.notes.join('; ') : ''}`);
   } catch (e) {
     setStatus(`${file.name}: ${e.message}`, true);
   }
@@ -634,7 +655,7 @@ $('dl-map').addEventListener('click', downloadMap);
 $('dl-result').addEventListener('click', downloadResult);
 $('dl-figure').addEventListener('click', downloadFigure);
 $('map-select').addEventListener('change', (e) => loadBundled(e.target.value));
-$('map-file').addEventListener('change', (e) => { if (e.target.files[0]) openFile(e.target.files[0]); });
+$('map-file').addEventListener('change', (e) => { if (e.target.files.length) openFiles([...e.target.files]); });
 $('radius').addEventListener('change', (e) => {
   const r = Number(e.target.value);
   if (!(r >= 0)) { setStatus('The robot radius must be a number ≥ 0.', true); return; }

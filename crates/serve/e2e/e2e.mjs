@@ -166,6 +166,17 @@ await step('the keyboard selects and moves the start', async () => {
   assert.notEqual(await page.getAttribute('#end-start', 'cx'), before);
 });
 
+await step('a navigation mesh opened as a file is drawn and planned', async () => {
+  await page.setInputFiles('#map-file', resolve('../../../maps/l-corridor.mesh'));
+  // Its L-shaped boundary, triangulated into convex cells, and planned (start and goal
+  // where the server found free space, to be dragged apart).
+  await page.waitForFunction(() => document.querySelectorAll('#layer-boundary polygon').length === 1);
+  await page.waitForFunction(() => document.querySelectorAll('#layer-cells polygon').length >= 2);
+  assert.ok(!(await page.getAttribute('#status', 'class') || '').includes('error'), await page.textContent('#status'));
+  assert.equal(await page.locator('#layer-given polygon').count(), 0);
+  await page.screenshot({ path: join(out, '06-mesh.png') });
+});
+
 await step('a phone-sized viewport shows the map and the panel without sideways scrolling', async () => {
   const phone = await context.newPage();
   await phone.setViewportSize({ width: 390, height: 844 });
@@ -173,7 +184,7 @@ await step('a phone-sized viewport shows the map and the panel without sideways 
   await phone.waitForFunction(() => !Number.isNaN(Number(document.getElementById('len-optimizer').textContent)));
   const overflow = await phone.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
   assert.ok(overflow <= 0, `${overflow} px wider than the viewport`);
-  await phone.screenshot({ path: join(out, '06-phone.png'), fullPage: true });
+  await phone.screenshot({ path: join(out, '07-phone.png'), fullPage: true });
   await phone.close();
 });
 

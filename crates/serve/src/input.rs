@@ -4,6 +4,7 @@
 use axum::body::Bytes;
 use axum::extract::rejection::BytesRejection;
 use axum::http::{HeaderMap, StatusCode, header};
+use rcpso_formats::{Format, LoadError, LoadOptions, Source};
 use rcpso_plan::geometry::maklink::maklink;
 use rcpso_plan::geometry::map::{MapOptions, MapSpec};
 use rcpso_plan::geometry::{Decomposition, Map, Point};
@@ -22,13 +23,27 @@ pub const SOURCE: &str = "request";
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum DecompositionChoice {
-    /// MAKLINK for a rectangular map, a triangulation otherwise.
+    /// A mesh's own cells, MAKLINK for a rectangular map, a triangulation otherwise.
     #[default]
     Auto,
-    /// The paper's MAKLINK links (rectangular maps only).
+    /// The paper's MAKLINK links.
     Maklink,
+    /// A navigation mesh's own faces (`mesh` maps only).
+    Mesh,
     /// A constrained Delaunay triangulation of the free space.
     Cdt,
+}
+
+impl DecompositionChoice {
+    fn choice(self) -> rcpso_formats::DecompositionChoice {
+        use rcpso_formats::DecompositionChoice as C;
+        match self {
+            DecompositionChoice::Auto => C::Auto,
+            DecompositionChoice::Maklink => C::Maklink,
+            DecompositionChoice::Mesh => C::Mesh,
+            DecompositionChoice::Cdt => C::Cdt,
+        }
+    }
 }
 
 /// One query of `POST /api/scen`.
@@ -53,6 +68,19 @@ pub struct Request {
     /// Goal, overriding the map's.
     #[serde(default)]
     pub goal: Option<Point>,
+    /// The format of a `map` given as text (default `toml`): `toml`, `mesh`, `map`,
+    /// `yaml` or `geojson`, as the command line's `--format`.
+    #[serde(default)]
+    pub format: Option<String>,
+    /// A ROS map's image (the PGM or PNG its YAML names), base64-encoded.
+    #[serde(default)]
+    pub image: Option<String>,
+    /// The robot's radius for `map`, `yaml` and `geojson` maps (`--robot-radius`).
+    #[serde(default)]
+    pub robot_radius: Option<f64>,
+    /// Simplify the free space of a `map`, `yaml` or `geojson` map (`--simplify`).
+    #[serde(default)]
+    pub simplify: Option<f64>,
     /// The decomposition.
     #[serde(default)]
     pub decomposition: DecompositionChoice,
@@ -225,6 +253,10 @@ pub fn parse(
             map: Value::String(text.to_owned()),
             start: None,
             goal: None,
+            format: None,
+            image: None,
+            robot_radius: None,
+            simplify: None,
             decomposition: DecompositionChoice::Auto,
             settings: Settings::default(),
             view: false,
@@ -241,48 +273,146 @@ pub struct Loaded {
     pub map: Map,
     /// What the loader repaired, as the command line says it on stderr.
     pub notes: Vec<String>,
-    /// The map as written.
+    /// The map as written: a TOML map's or a JSON map's own spec; for the other formats
+    /// the map as loaded ([`Map::to_spec`]: the free space's boundary and obstacles).
     pub spec: MapSpec,
+    /// The parsed file, for a map given as text (its decompositions).
+    pub source: Option<Source>,
 }
 
-/// The request's map, validated as the command line validates a file called `request`.
+/// The 400 or 500 of a loader error.
+fn load_error(e: &LoadError) -> ApiError {
+    if e.is_input_fault() {
+        ApiError::bad_request(e.to_string())
+    } else {
+        ApiError::internal(e.to_string())
+    }
+}
+
+/// The request's map, validated as the command line validates a file called `request`
+/// (through `rcpso_formats::load`, for every format the command line reads).
 ///
 /// # Errors
 /// 400 with the loader's message (line, obstacle, vertex).
 pub fn load_map(request: &Request) -> Result<Loaded, ApiError> {
+    load(request, true)
+}
+
+/// As [`load_map`], but a map without start or goal (a mesh, a grid) takes a free point
+/// for them (what `rcpso check` does), for the endpoints that look at the map only.
+///
+/// # Errors
+/// As [`load_map`].
+pub fn look_at_map(request: &Request) -> Result<Loaded, ApiError> {
+    load(request, false)
+}
+
+fn load(request: &Request, endpoints_required: bool) -> Result<Loaded, ApiError> {
     let options = MapOptions::default();
     let bad = |e: &dyn std::fmt::Display| ApiError::bad_request(e.to_string());
-    let (loaded, spec) = match &request.map {
-        Value::String(text) => (
-            Map::from_toml_str(text, SOURCE, &options).map_err(|e| bad(&e))?,
-            MapSpec::from_toml_str(text, SOURCE).map_err(|e| bad(&e))?,
-        ),
+    let (map, notes, spec, source) = match &request.map {
+        Value::String(text) => {
+            let format = match request.format.as_deref() {
+                None => Format::Toml,
+                Some(name) => Format::from_extension(name).ok_or_else(|| {
+                    ApiError::bad_request(format!(
+                        "{SOURCE}: format {name:?}: expected toml, mesh, map, yaml or geojson"
+                    ))
+                })?,
+            };
+            let image = match (&request.image, format) {
+                (Some(b64), Format::Yaml) => Some(base64(b64).ok_or_else(|| {
+                    ApiError::bad_request(format!("{SOURCE}: image: not base64"))
+                })?),
+                (Some(_), _) => {
+                    return Err(ApiError::bad_request(format!(
+                        "{SOURCE}: image: only a yaml map has an image"
+                    )));
+                }
+                (None, _) => None,
+            };
+            let load_options = LoadOptions {
+                robot_radius: request.robot_radius,
+                simplify: request.simplify,
+            };
+            let source = rcpso_formats::load(
+                format,
+                SOURCE,
+                text.as_bytes(),
+                image.as_deref(),
+                &load_options,
+            )
+            .map_err(|e| load_error(&e))?;
+            let map = match source.map(request.start, request.goal) {
+                Err(LoadError::MissingEndpoints { .. }) if !endpoints_required => {
+                    let p = source.free_point().map_err(|e| load_error(&e))?;
+                    source.map(
+                        Some(request.start.unwrap_or(p)),
+                        Some(request.goal.unwrap_or(p)),
+                    )
+                }
+                other => other,
+            }
+            .map_err(|e| load_error(&e))?;
+            let spec = match format {
+                Format::Toml => MapSpec::from_toml_str(text, SOURCE).map_err(|e| bad(&e))?,
+                _ => map.to_spec(),
+            };
+            let notes = source.notes().iter().map(ToString::to_string).collect();
+            (map, notes, spec, Some(source))
+        }
         Value::Object(_) => {
             let spec: MapSpec = serde_json::from_value(request.map.clone())
                 .map_err(|e| ApiError::bad_request(format!("{SOURCE}: map: {e}")))?;
-            (
-                Map::from_spec(&spec, SOURCE, &options).map_err(|e| bad(&e))?,
-                spec,
-            )
+            let loaded = Map::from_spec(&spec, SOURCE, &options).map_err(|e| bad(&e))?;
+            let mut map = loaded.map;
+            if request.start.is_some() || request.goal.is_some() {
+                let start = request.start.unwrap_or(map.start());
+                let goal = request.goal.unwrap_or(map.goal());
+                map = map.with_endpoints(start, goal).map_err(|e| bad(&e))?;
+            }
+            let notes = loaded.notes.iter().map(ToString::to_string).collect();
+            (map, notes, spec, None)
         }
         other => {
             return Err(ApiError::bad_request(format!(
-                "{SOURCE}: map: expected the map's TOML text (a string) or its JSON (an object), found {}",
+                "{SOURCE}: map: expected the map's text (a string) or its JSON (an object), found {}",
                 kind_of(other)
             )));
         }
     };
-    let mut map = loaded.map;
-    if request.start.is_some() || request.goal.is_some() {
-        let start = request.start.unwrap_or(map.start());
-        let goal = request.goal.unwrap_or(map.goal());
-        map = map.with_endpoints(start, goal).map_err(|e| bad(&e))?;
-    }
     Ok(Loaded {
         map,
-        notes: loaded.notes.iter().map(ToString::to_string).collect(),
+        notes,
         spec,
+        source,
     })
+}
+
+/// Standard base64 (with or without padding; whitespace ignored).
+fn base64(text: &str) -> Option<Vec<u8>> {
+    let mut out = Vec::with_capacity(text.len() / 4 * 3);
+    let (mut acc, mut bits) = (0u32, 0u32);
+    for c in text
+        .bytes()
+        .filter(|c| !c.is_ascii_whitespace() && *c != b'=')
+    {
+        let v = match c {
+            b'A'..=b'Z' => c - b'A',
+            b'a'..=b'z' => c - b'a' + 26,
+            b'0'..=b'9' => c - b'0' + 52,
+            b'+' => 62,
+            b'/' => 63,
+            _ => return None,
+        };
+        acc = (acc << 6) | u32::from(v);
+        bits += 6;
+        if bits >= 8 {
+            bits -= 8;
+            out.push(u8::try_from((acc >> bits) & 0xff).ok()?);
+        }
+    }
+    Some(out)
 }
 
 fn kind_of(v: &Value) -> &'static str {
@@ -299,9 +429,15 @@ fn kind_of(v: &Value) -> &'static str {
 /// The decomposition the request asks for.
 ///
 /// # Errors
-/// 400 for MAKLINK on a map that is not rectangular or with invalid pinned links; 500
-/// when a decomposition fails on a valid map.
-pub fn decompose(map: &Map, choice: DecompositionChoice) -> Result<Decomposition, ApiError> {
+/// 400 for a decomposition the map cannot take (MAKLINK with invalid pinned links, a
+/// mesh's cells of a map without them); 500 when a decomposition fails on a valid map.
+pub fn decompose(loaded: &Loaded, choice: DecompositionChoice) -> Result<Decomposition, ApiError> {
+    if let Some(source) = &loaded.source {
+        return source
+            .decomposition(choice.choice())
+            .map_err(|e| load_error(&e));
+    }
+    let map = &loaded.map;
     let triangulate = || {
         let space = map.free_space().ok_or_else(|| {
             ApiError::internal(format!(
@@ -317,6 +453,9 @@ pub fn decompose(map: &Map, choice: DecompositionChoice) -> Result<Decomposition
         DecompositionChoice::Auto | DecompositionChoice::Maklink => {
             maklink(map).map_err(|e| ApiError::maklink(&e))
         }
+        DecompositionChoice::Mesh => Err(ApiError::bad_request(format!(
+            "{SOURCE}: the mesh decomposition needs a navigation mesh (format mesh); this map has no cells of its own"
+        ))),
         DecompositionChoice::Cdt => triangulate(),
     }
 }

@@ -158,7 +158,7 @@ fn plan_with_view(
     let settings = request.settings.plan_settings(max_work)?;
     let loaded = input::load_map(request)?;
     let map = &loaded.map;
-    let d = input::decompose(map, request.decomposition)?;
+    let d = input::decompose(&loaded, request.decomposition)?;
     let record = rcpso_plan::plan(map, &d, &settings).map_err(|e| ApiError::planning(&e))?;
     let corridor = view::optimized_corridor(map, &record);
     let view = PlanView {

@@ -361,3 +361,66 @@ async fn unknown_paths_and_methods_are_json_errors() {
         .await
         .error(StatusCode::METHOD_NOT_ALLOWED, "method_not_allowed");
 }
+
+/// Standard base64, padded (what a browser's `FileReader` gives).
+fn base64(bytes: &[u8]) -> String {
+    const ABC: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    let mut out = String::new();
+    for chunk in bytes.chunks(3) {
+        let n = chunk.iter().fold(0u32, |a, &b| (a << 8) | u32::from(b)) << (8 * (3 - chunk.len()));
+        for k in 0..4 {
+            if k <= chunk.len() {
+                out.push(ABC[((n >> (18 - 6 * k)) & 63) as usize] as char);
+            } else {
+                out.push('=');
+            }
+        }
+    }
+    out
+}
+
+#[tokio::test]
+async fn every_format_of_the_command_line_plans() {
+    let app = app();
+    let maps = concat!(env!("CARGO_MANIFEST_DIR"), "/../../maps/");
+    let read = |name: &str| std::fs::read_to_string(format!("{maps}{name}")).unwrap();
+    let mesh = json!({"map": read("l-corridor.mesh"), "format": "mesh", "start": [3.5, 0.5], "goal": [0.5, 3.5], "settings": {"global": true}});
+    let got = post(&app, "/api/plan", &mesh).await;
+    assert_eq!(got.status, StatusCode::OK, "{}", got.text());
+    let length = got.json()["global"]["length"].as_f64().unwrap();
+    assert!((length - 2.0 * 6.5f64.sqrt()).abs() < 1e-9, "{length}");
+    // check and maklink look at a map without start or goal, as the command line does.
+    let bare = json!({"map": read("l-corridor.mesh"), "format": "mesh"});
+    let checked = post(&app, "/api/check", &bare).await.json();
+    assert_eq!(checked["start"], checked["goal"]);
+    let cells = post(&app, "/api/maklink", &bare).await.json();
+    assert_eq!(cells["cells"].as_array().unwrap().len(), 3);
+    let message = post(&app, "/api/plan", &bare)
+        .await
+        .error(StatusCode::BAD_REQUEST, "bad_request");
+    assert!(message.contains("no start or goal"), "{message}");
+    let geo = json!({"map": read("l-room.geojson"), "format": "geojson", "robot_radius": 0.3});
+    assert_eq!(post(&app, "/api/plan", &geo).await.status, StatusCode::OK);
+    let grid = json!({"map": read("warehouse.map"), "format": "map", "start": [1.5, 1.5], "goal": [2.5, 2.5]});
+    let checked = post(&app, "/api/check", &grid).await;
+    assert_eq!(checked.status, StatusCode::OK, "{}", checked.text());
+    let image = std::fs::read(format!("{maps}room.pgm")).unwrap();
+    let ros = json!({"map": read("room.yaml"), "format": "yaml", "image": base64(&image),
+                     "start": [-1.7, -1.2], "goal": [1.6, 0.2], "robot_radius": 0.15});
+    let got = post(&app, "/api/plan", &ros).await;
+    assert_eq!(got.status, StatusCode::OK, "{}", got.text());
+    // What the command line refuses, so does the server, in its words.
+    let no_image = json!({"map": read("room.yaml"), "format": "yaml", "start": [-1.7, -1.2], "goal": [1.6, 0.2]});
+    let message = post(&app, "/api/plan", &no_image)
+        .await
+        .error(StatusCode::BAD_REQUEST, "bad_request");
+    assert!(message.starts_with("request: "), "{message}");
+    let radius = json!({"map": PAPER, "robot_radius": 1.0});
+    post(&app, "/api/plan", &radius)
+        .await
+        .error(StatusCode::BAD_REQUEST, "bad_request");
+    let unknown = json!({"map": PAPER, "format": "dxf"});
+    post(&app, "/api/plan", &unknown)
+        .await
+        .error(StatusCode::BAD_REQUEST, "bad_request");
+}
