@@ -287,6 +287,8 @@ function render() {
   }
   const boundary = clear('layer-boundary');
   if (s.boundary) el('polygon', { points: pts(s.boundary), class: 'boundary' }, boundary);
+  // Outside a boundary of its own nothing is free: the bounds are shaded there.
+  $('bounds').classList.toggle('outside', Boolean(s.boundary));
   renderResult();
 }
 
