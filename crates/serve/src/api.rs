@@ -195,7 +195,7 @@ pub async fn maklink(
         .limits
         .run(move || {
             let loaded = input::look_at_map(&request)?;
-            let d = input::decompose(&loaded, request.decomposition)?;
+            let d = input::decompose(&loaded, &request)?;
             DecompositionView::new(&loaded.map, &d)
         })
         .await?;
@@ -216,7 +216,7 @@ fn plan_request(
 > {
     let settings = request.settings.plan_settings(max_work)?;
     let loaded = input::load_map(request)?;
-    let d = input::decompose(&loaded, request.decomposition)?;
+    let d = input::decompose(&loaded, request)?;
     let record = plan_run(&loaded.map, &d, &settings).map_err(|e| ApiError::planning(&e))?;
     Ok((loaded.map, d, record))
 }
@@ -323,7 +323,7 @@ pub async fn scen(
         .run(move || {
             let clock = Instant::now();
             let loaded = input::load_map(&request)?;
-            let d = input::decompose(&loaded, request.decomposition)?;
+            let d = input::decompose(&loaded, &request)?;
             let navigator =
                 Navigator::new(&d).map_err(|e| ApiError::internal(format!("{SOURCE}: {e}")))?;
             let preprocess_ms = clock.elapsed().as_secs_f64() * 1e3;

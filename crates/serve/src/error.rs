@@ -101,14 +101,19 @@ impl IntoResponse for ApiError {
 
 /// The answer to a handler that panicked (tower-http's `CatchPanicLayer`): 500, logged.
 pub fn panic_response(panic: Box<dyn Any + Send + 'static>) -> Response {
-    let what = panic
-        .downcast_ref::<String>()
-        .map(String::as_str)
-        .or_else(|| panic.downcast_ref::<&str>().copied())
-        .unwrap_or("a panic without a message");
+    let what = panic_message(panic.as_ref());
     crate::log(&format!("internal error: a handler panicked: {what}"));
     ApiError::internal(format!(
         "internal error: the request's handler panicked ({what}); please report it with the request"
     ))
     .into_response()
+}
+
+/// What a panic said.
+pub fn panic_message(panic: &(dyn Any + Send)) -> &str {
+    panic
+        .downcast_ref::<String>()
+        .map(String::as_str)
+        .or_else(|| panic.downcast_ref::<&str>().copied())
+        .unwrap_or("a panic without a message")
 }

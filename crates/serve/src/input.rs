@@ -4,7 +4,7 @@
 use axum::body::Bytes;
 use axum::extract::rejection::BytesRejection;
 use axum::http::{HeaderMap, StatusCode, header};
-use rcpso_formats::{Format, LoadError, LoadOptions, Source};
+use rcpso_formats::{DecompositionChoice, Format, LoadError, LoadOptions, Source};
 use rcpso_plan::geometry::maklink::maklink;
 use rcpso_plan::geometry::map::{MapOptions, MapSpec};
 use rcpso_plan::geometry::{Decomposition, Map, Point};
@@ -18,33 +18,6 @@ use crate::error::ApiError;
 
 /// The name of the map "file" in messages, as the command line names a file.
 pub const SOURCE: &str = "request";
-
-/// Which convex decomposition of the free space to plan on.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum DecompositionChoice {
-    /// A mesh's own cells, MAKLINK for a rectangular map, a triangulation otherwise.
-    #[default]
-    Auto,
-    /// The paper's MAKLINK links.
-    Maklink,
-    /// A navigation mesh's own faces (`mesh` maps only).
-    Mesh,
-    /// A constrained Delaunay triangulation of the free space.
-    Cdt,
-}
-
-impl DecompositionChoice {
-    fn choice(self) -> rcpso_formats::DecompositionChoice {
-        use rcpso_formats::DecompositionChoice as C;
-        match self {
-            DecompositionChoice::Auto => C::Auto,
-            DecompositionChoice::Maklink => C::Maklink,
-            DecompositionChoice::Mesh => C::Mesh,
-            DecompositionChoice::Cdt => C::Cdt,
-        }
-    }
-}
 
 /// One query of `POST /api/scen`.
 #[derive(Clone, Copy, Debug, Deserialize)]
@@ -81,9 +54,10 @@ pub struct Request {
     /// Simplify the free space of a `map`, `yaml` or `geojson` map (`--simplify`).
     #[serde(default)]
     pub simplify: Option<f64>,
-    /// The decomposition.
+    /// The decomposition, by `--decomposition`'s names: `auto` (the default), `maklink`,
+    /// `mesh`, `cdt`.
     #[serde(default)]
-    pub decomposition: DecompositionChoice,
+    pub decomposition: Option<String>,
     /// The planning settings (`plan`, `figure`, `run`).
     #[serde(default)]
     pub settings: Settings,
@@ -93,6 +67,24 @@ pub struct Request {
     /// `scen`: the queries.
     #[serde(default)]
     pub queries: Vec<Query>,
+}
+
+impl Request {
+    /// The decomposition asked for.
+    ///
+    /// # Errors
+    /// 400 for a name that is none of `auto`, `maklink`, `mesh`, `cdt`.
+    pub fn decomposition(&self) -> Result<DecompositionChoice, ApiError> {
+        match self.decomposition.as_deref() {
+            None | Some("auto") => Ok(DecompositionChoice::Auto),
+            Some("maklink") => Ok(DecompositionChoice::Maklink),
+            Some("mesh") => Ok(DecompositionChoice::Mesh),
+            Some("cdt") => Ok(DecompositionChoice::Cdt),
+            Some(other) => Err(ApiError::bad_request(format!(
+                "{SOURCE}: decomposition {other:?}: expected auto, maklink, mesh or cdt"
+            ))),
+        }
+    }
 }
 
 /// The inertia schedules, by the command line's names.
@@ -257,7 +249,7 @@ pub fn parse(
             image: None,
             robot_radius: None,
             simplify: None,
-            decomposition: DecompositionChoice::Auto,
+            decomposition: None,
             settings: Settings::default(),
             view: false,
             queries: Vec::new(),
@@ -431,11 +423,10 @@ fn kind_of(v: &Value) -> &'static str {
 /// # Errors
 /// 400 for a decomposition the map cannot take (MAKLINK with invalid pinned links, a
 /// mesh's cells of a map without them); 500 when a decomposition fails on a valid map.
-pub fn decompose(loaded: &Loaded, choice: DecompositionChoice) -> Result<Decomposition, ApiError> {
+pub fn decompose(loaded: &Loaded, request: &Request) -> Result<Decomposition, ApiError> {
+    let choice = request.decomposition()?;
     if let Some(source) = &loaded.source {
-        return source
-            .decomposition(choice.choice())
-            .map_err(|e| load_error(&e));
+        return source.decomposition(choice).map_err(|e| load_error(&e));
     }
     let map = &loaded.map;
     let triangulate = || {
@@ -456,6 +447,6 @@ pub fn decompose(loaded: &Loaded, choice: DecompositionChoice) -> Result<Decompo
         DecompositionChoice::Mesh => Err(ApiError::bad_request(format!(
             "{SOURCE}: the mesh decomposition needs a navigation mesh (format mesh); this map has no cells of its own"
         ))),
-        DecompositionChoice::Cdt => triangulate(),
+        _ => triangulate(),
     }
 }

@@ -46,11 +46,7 @@ pub const MAX_STREAMED: usize = 2_000_000;
 pub fn join_error(e: tokio::task::JoinError) -> ApiError {
     if e.is_panic() {
         let panic = e.into_panic();
-        let what = panic
-            .downcast_ref::<String>()
-            .map(String::as_str)
-            .or_else(|| panic.downcast_ref::<&str>().copied())
-            .unwrap_or("a panic without a message");
+        let what = crate::error::panic_message(panic.as_ref());
         crate::log(&format!("internal error: a run panicked: {what}"));
         ApiError::internal(format!(
             "internal error: the run panicked ({what}); please report it with the request"
@@ -158,7 +154,7 @@ fn plan_with_view(
     let settings = request.settings.plan_settings(max_work)?;
     let loaded = input::load_map(request)?;
     let map = &loaded.map;
-    let d = input::decompose(&loaded, request.decomposition)?;
+    let d = input::decompose(&loaded, request)?;
     let record = rcpso_plan::plan(map, &d, &settings).map_err(|e| ApiError::planning(&e))?;
     let corridor = view::optimized_corridor(map, &record);
     let view = PlanView {
