@@ -405,15 +405,17 @@ async function watch() {
   }
 }
 
-// Plays `frames` as they come: about 60 iterations a second.
+// Plays `frames` as they come, 80 iterations a second (a frame is drawn per display
+// refresh, skipping the iterations in between).
 function animate(frames, corridorOf) {
-  let shown = 0, finished = false, last = 0;
+  let shown = 0, finished = false, started = null;
   const step = (now) => {
     if (state.run === null) return;
     const corridor = corridorOf();
-    if (corridor && shown < frames.length && now - last > 16) {
-      last = now;
-      shown += 1;
+    if (corridor && started === null) started = now;
+    const due = started === null ? 0 : Math.min(frames.length, Math.floor((now - started) / 12.5) + 1);
+    if (corridor && due > shown) {
+      shown = due;
       const f = frames[shown - 1];
       drawSwarm(corridor, f);
       const upto = frames.slice(0, shown);
