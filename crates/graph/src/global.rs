@@ -1,15 +1,20 @@
 //! The global optimum: the shortest collision-free path from start to goal over all
 //! corridors.
 //!
-//! A* over the reduced visibility graph (start, goal and the convex obstacle vertices;
-//! an edge only where its line is tangent to the obstacle at each obstacle-vertex end),
-//! with the graph discovered lazily: when a node is expanded, its visible vertices are
-//! found by pushing view cones out through the convex cells of the decomposition
-//! (the private `visibility` module). Touching obstacle boundaries (sliding along an
+//! Queries ([`Navigator`], [`global_shortest_path`]) run the Polyanya search (Cui,
+//! Harabor and Grastien, IJCAI 2017; the private `polyanya` module) over the convex
+//! cells: view cones from a root (the start or a bend corner) pushed through the cells'
+//! links in order of g + a lower bound through the link to the goal, so only the cells
+//! near the optimal path are touched. The previous search stays as a reference
+//! ([`visibility_graph_shortest_path`]): A* over the reduced visibility graph (start,
+//! goal and the convex obstacle vertices; an edge only where its line is tangent to the
+//! obstacle at each obstacle-vertex end), discovered lazily by pushing each node's view
+//! cones through the cells (the private `visibility` module). Both give the same paths
+//! (a property test compares them). Touching obstacle boundaries (sliding along an
 //! edge, passing through a vertex) is allowed; entering an obstacle's interior is not.
 
-use std::cmp::Ordering;
 use std::collections::BinaryHeap;
+use std::sync::Mutex;
 
 use rcpso_geometry::predicates::{Orientation, orient};
 use rcpso_geometry::{Decomposition, Point};
@@ -19,6 +24,7 @@ use crate::corridor::Corridor;
 use crate::error::{DecompositionError, PlanError};
 use crate::mesh::Mesh;
 use crate::network::check_finite;
+use crate::polyanya::{Cells, Least, Scratch, push_link, search};
 use crate::visibility::{Expander, Node, Nodes};
 
 /// The shortest collision-free path and the corridor of free links it crosses.
@@ -47,14 +53,13 @@ pub struct GlobalPath {
 /// when the cells are not a consistent cell complex.
 ///
 /// # Complexity
-/// For n obstacle vertices: building the mesh costs O(sum over cells of edges x links
-/// of the cell), linear in practice. A* expands each of the n + 2 nodes at most once;
-/// an expansion costs time proportional to the view cones it pushes (about the size of
-/// the node's visibility region in practice, O(n^2) in the worst case, as for
-/// triangular expansion), plus O(log n) per relaxed edge. The corridor costs one more
-/// expansion per path piece, following only the cones towards the piece's end. Worst
-/// case O(n^3); on cluttered maps far less, since visibility regions are small and A*
-/// expands only nodes near the optimal path.
+/// Building the mesh costs O(sum over cells of edges x links of the cell), linear in
+/// practice, plus O(c log c) to order c cells; then one query of [`Navigator`]: the
+/// Polyanya search expands the nodes (a root's view into one cell) whose g + h is below
+/// the optimal length, each at the cost of its cell's size, each corner a root once per
+/// improvement of its g, with O(log N) per open-list operation; in practice the cells
+/// near the optimal path. (Polyanya's worst case is exponential in theory: a cone tree
+/// per root.) The corridor costs O(links) plus the fans at the bends.
 pub fn global_shortest_path(
     decomposition: &Decomposition,
     start: Point,
@@ -65,8 +70,10 @@ pub fn global_shortest_path(
 }
 
 /// Many shortest-path queries on one decomposition: the mesh (cell adjacency, corners,
-/// a point-location index) is built once, then each query runs
-/// [`global_shortest_path`]'s search on it.
+/// a point-location index, the cells in flat arrays) is built once, then each query
+/// runs the Polyanya search (Cui, Harabor and Grastien, IJCAI 2017) on it, reusing its
+/// arrays from query to query (behind a mutex: a `Navigator` can be shared between
+/// threads; a query that finds them in use allocates its own).
 ///
 /// ```
 /// use rcpso_graph::geometry::{Decomposition, Point, Polygon};
@@ -88,6 +95,8 @@ pub fn global_shortest_path(
 #[derive(Debug)]
 pub struct Navigator<'d> {
     mesh: Mesh<'d>,
+    cells: Cells,
+    scratch: Mutex<Scratch>,
 }
 
 impl<'d> Navigator<'d> {
@@ -99,10 +108,15 @@ impl<'d> Navigator<'d> {
     ///
     /// # Complexity
     /// O(sum over cells of edges x links of the cell), linear in practice, plus
-    /// O(c log c) for the point-location index of c cells.
+    /// O(c log c) to order c cells along a Z-order curve, and a point-location grid of
+    /// about c buckets (each cell listed in the buckets its box meets).
     pub fn new(decomposition: &'d Decomposition) -> Result<Self, PlanError> {
+        let mesh = Mesh::new(decomposition)?;
+        let cells = Cells::new(&mesh);
         Ok(Navigator {
-            mesh: Mesh::new(decomposition)?,
+            mesh,
+            cells,
+            scratch: Mutex::new(Scratch::default()),
         })
     }
 
@@ -113,36 +127,99 @@ impl<'d> Navigator<'d> {
     /// As [`global_shortest_path`].
     ///
     /// # Complexity
-    /// As [`global_shortest_path`] without building the mesh; O(n) for the search's
-    /// arrays over n corners.
+    /// Point location O(cells in the point's grid bucket), then the search: each expansion costs the size
+    /// of one cell, each open-list operation O(log N); it expands the search nodes whose
+    /// f = g + h is below the optimal length (each corner as a root once per improvement
+    /// of its g), in practice the cells near the optimal path. The corridor costs
+    /// O(links) plus the fans at the bends.
     pub fn shortest_path(&self, start: Point, goal: Point) -> Result<GlobalPath, PlanError> {
         check_finite(start, goal)?;
-        let mesh = &self.mesh;
-        let decomposition = mesh.dec;
-        let nodes = Nodes::new(mesh, start, goal)?;
-        let mut expander = Expander::new(mesh);
-        let path = astar(&nodes, &mut expander)?;
-        let points: Vec<Point> = path.iter().map(|&v| nodes.position(v)).collect();
-        let length = points
-            .windows(2)
-            .map(|w| nalgebra::distance(&w[0], &w[1]))
-            .sum();
-        let links = corridor_links(&nodes, &mut expander, &path)?;
-        let corridor = Corridor::new(
-            start,
-            goal,
-            links
-                .iter()
-                .map(|&l| (decomposition.links[l].from, decomposition.links[l].to))
-                .collect(),
-        );
-        Ok(GlobalPath {
-            length,
-            points,
-            links,
-            corridor,
-        })
+        let mut own = None;
+        let mut guard = self.scratch.try_lock().ok();
+        let scratch = match guard.as_deref_mut() {
+            Some(s) => s,
+            None => own.insert(Scratch::default()),
+        };
+        let found = search(&self.mesh, &self.cells, scratch, start, goal);
+        drop(guard);
+        match found {
+            Ok(found) => Ok(assemble(
+                self.mesh.dec,
+                start,
+                goal,
+                found.points,
+                found.links,
+            )),
+            // Polyanya's cones multiply on meshes of many thin cells round one obstacle
+            // (MAKLINK's wall links round a circle of n vertices: each bend's view
+            // crosses O(n) cells); past its node budget the visibility-graph search,
+            // which gives the same path bit for bit (tests/it/reference.rs), takes
+            // over on the same mesh, with its own budget for broken meshes.
+            Err(PlanError::InvalidDecomposition(DecompositionError::RunawayExpansion {
+                ..
+            })) => visibility_on_mesh(&self.mesh, start, goal),
+            Err(e) => Err(e),
+        }
     }
+}
+
+/// The path through `points` with its corridor of `links`.
+fn assemble(
+    decomposition: &Decomposition,
+    start: Point,
+    goal: Point,
+    points: Vec<Point>,
+    links: Vec<usize>,
+) -> GlobalPath {
+    let length = points
+        .windows(2)
+        .map(|w| nalgebra::distance(&w[0], &w[1]))
+        .sum();
+    let corridor = Corridor::new(
+        start,
+        goal,
+        links
+            .iter()
+            .map(|&l| (decomposition.links[l].from, decomposition.links[l].to))
+            .collect(),
+    );
+    GlobalPath {
+        length,
+        points,
+        links,
+        corridor,
+    }
+}
+
+/// [`global_shortest_path`] by the previous search, kept as a reference for tests: A*
+/// over the reduced visibility graph (start, goal and the convex obstacle vertices),
+/// discovered lazily by pushing each node's view cones through the cells.
+///
+/// # Errors
+/// As [`global_shortest_path`].
+///
+/// # Complexity
+/// A* expands each of the n + 2 nodes at most once; an expansion costs time
+/// proportional to the view cones it pushes (about the size of the node's visibility
+/// region in practice, O(n^2) in the worst case), plus O(log n) per relaxed edge; the
+/// corridor costs one more expansion per path piece. Worst case O(n^3).
+pub fn visibility_graph_shortest_path(
+    decomposition: &Decomposition,
+    start: Point,
+    goal: Point,
+) -> Result<GlobalPath, PlanError> {
+    check_finite(start, goal)?;
+    visibility_on_mesh(&Mesh::new(decomposition)?, start, goal)
+}
+
+/// [`visibility_graph_shortest_path`] on a mesh already built.
+fn visibility_on_mesh(mesh: &Mesh<'_>, start: Point, goal: Point) -> Result<GlobalPath, PlanError> {
+    let nodes = Nodes::new(mesh, start, goal)?;
+    let mut expander = Expander::new(mesh);
+    let path = astar(&nodes, &mut expander)?;
+    let points: Vec<Point> = path.iter().map(|&v| nodes.position(v)).collect();
+    let links = corridor_links(&nodes, &mut expander, &path)?;
+    Ok(assemble(mesh.dec, start, goal, points, links))
 }
 
 /// A* over the lazily expanded reduced visibility graph: the node sequence from start
@@ -159,9 +236,9 @@ fn astar(nodes: &Nodes<'_, '_>, expander: &mut Expander) -> Result<Vec<Node>, Pl
     g[nodes.index(Node::Start)] = 0.0;
     heap.push(Open {
         f: nalgebra::distance(&nodes.position(Node::Start), &goal),
-        node: Node::Start,
+        key: Node::Start,
     });
-    while let Some(Open { node: u, .. }) = heap.pop() {
+    while let Some(Least { key: u, .. }) = heap.pop() {
         let ui = nodes.index(u);
         if closed[ui] {
             continue;
@@ -209,7 +286,7 @@ fn astar(nodes: &Nodes<'_, '_>, expander: &mut Expander) -> Result<Vec<Node>, Pl
                 parent[vi] = Some(u);
                 heap.push(Open {
                     f: d + nalgebra::distance(&pv, &goal),
-                    node: v,
+                    key: v,
                 });
             }
             false
@@ -234,13 +311,7 @@ fn corridor_links(
     path: &[Node],
 ) -> Result<Vec<usize>, DecompositionError> {
     let mut links: Vec<usize> = Vec::new();
-    let push = |links: &mut Vec<usize>, l: usize| {
-        if links.last() == Some(&l) {
-            links.pop();
-        } else {
-            links.push(l);
-        }
-    };
+    let push = push_link;
     let mut arrival: Option<usize> = None;
     for w in path.windows(2) {
         let (u, v) = (w[0], w[1]);
@@ -274,33 +345,9 @@ fn corridor_links(
     Ok(links)
 }
 
-/// An entry of the A* open list, ordered so the smallest `f` pops first (of equal
-/// `f`, the first node in [`Node`]'s order).
-#[derive(Clone, Copy, Debug)]
-struct Open {
-    f: f64,
-    node: Node,
-}
-
-impl PartialEq for Open {
-    fn eq(&self, other: &Self) -> bool {
-        self.cmp(other) == Ordering::Equal
-    }
-}
-impl Eq for Open {}
-impl PartialOrd for Open {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
-}
-impl Ord for Open {
-    fn cmp(&self, other: &Self) -> Ordering {
-        other
-            .f
-            .total_cmp(&self.f)
-            .then_with(|| other.node.cmp(&self.node))
-    }
-}
+/// An entry of the A* open list: the smallest `f` pops first (of equal `f`, the first
+/// node in [`Node`]'s order).
+type Open = Least<Node>;
 
 #[cfg(test)]
 mod tests {

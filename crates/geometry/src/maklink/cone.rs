@@ -13,8 +13,8 @@ use std::collections::BinaryHeap;
 use rstar::primitives::GeomWithData;
 use rstar::{AABB, ParentNode, RTree, RTreeNode};
 
-use super::fan::strictly_inside;
 use crate::Point;
+use crate::predicates::{Orientation, orient};
 
 /// A vertex of the tree: its position and its id.
 pub(super) type Vertex = GeomWithData<[f64; 2], usize>;
@@ -29,17 +29,21 @@ pub(super) struct ConeStream<'t> {
     heap: BinaryHeap<Reverse<Entry<'t>>>,
 }
 
-enum Item<'t> {
-    Node(&'t ParentNode<Vertex>),
-    Leaf(&'t Vertex),
-}
-
+/// A subtree or a vertex, by the squared distance of its box from the point.
 struct Entry<'t> {
     distance_2: f64,
-    /// Nodes before leaves at one distance, so that every leaf at that distance is
-    /// known before the first is given; leaves then by id.
-    order: (bool, usize),
-    item: Item<'t>,
+    node: &'t RTreeNode<Vertex>,
+}
+
+impl Entry<'_> {
+    /// Subtrees before vertices at one distance, so that every vertex at that distance
+    /// is known before the first is given; vertices then by id.
+    fn order(&self) -> (bool, usize) {
+        match self.node {
+            RTreeNode::Leaf(v) => (true, v.data),
+            RTreeNode::Parent(_) => (false, 0),
+        }
+    }
 }
 
 impl PartialEq for Entry<'_> {
@@ -57,57 +61,84 @@ impl Ord for Entry<'_> {
     fn cmp(&self, other: &Self) -> Ordering {
         self.distance_2
             .total_cmp(&other.distance_2)
-            .then(self.order.cmp(&other.order))
+            .then_with(|| self.order().cmp(&other.order()))
     }
 }
 
 impl<'t> ConeStream<'t> {
     /// The stream of `tree`'s vertices from `at`. `free` are the first and last rays of
-    /// the point's free angle (counter-clockwise): where that angle is above 180°, the
-    /// wedge from the last to the first is skipped.
+    /// the point's free angle (counter-clockwise): where that angle is above 180° (and
+    /// short of a full turn), the wedge from the last to the first is skipped.
     pub(super) fn new(tree: &'t RTree<Vertex>, at: Point, free: (Point, Point)) -> Self {
         let (first, last) = free;
-        let behind = super::fan::is_reflex(at, first, last).then_some((last, first));
+        // A reflex angle short of a full turn leaves a convex wedge behind; a full turn
+        // (both rays one way) leaves none.
+        let behind = (orient(at, first, last) == Orientation::Right).then_some((last, first));
         let mut stream = ConeStream {
             at,
             behind,
             heap: BinaryHeap::new(),
         };
-        stream.push_node(tree.root());
+        stream.push_children(tree.root());
         stream
     }
 
-    fn push_node(&mut self, node: &'t ParentNode<Vertex>) {
-        let envelope = node.envelope();
-        if self.is_behind(&envelope) {
-            return;
+    /// Pushes the children of `node` that do not lie behind the point.
+    fn push_children(&mut self, node: &'t ParentNode<Vertex>) {
+        let at = [self.at.x, self.at.y];
+        for child in node.children() {
+            let distance_2 = match child {
+                RTreeNode::Parent(p) => {
+                    let envelope = p.envelope();
+                    if self.is_behind(&envelope) {
+                        continue;
+                    }
+                    envelope.distance_2(&at)
+                }
+                RTreeNode::Leaf(v) => {
+                    let &[x, y] = v.geom();
+                    if self.is_point_behind(Point::new(x, y)) {
+                        continue;
+                    }
+                    let (dx, dy) = (x - at[0], y - at[1]);
+                    dx * dx + dy * dy
+                }
+            };
+            self.heap.push(Reverse(Entry {
+                distance_2,
+                node: child,
+            }));
         }
-        let distance_2 = envelope.distance_2(&[self.at.x, self.at.y]);
-        self.heap.push(Reverse(Entry {
-            distance_2,
-            order: (false, 0),
-            item: Item::Node(node),
-        }));
     }
 
-    /// Whether the whole box lies strictly inside the wedge behind the point (the wedge
-    /// is convex, so its four corners decide).
+    /// Whether the whole box lies strictly inside the wedge behind the point. The wedge
+    /// is convex: the open half-plane left of its first ray and the one right of its
+    /// last, and a box lies inside a half-plane when its corner deepest the other way
+    /// does (the signs of exact differences pick that corner).
     fn is_behind(&self, envelope: &AABB<[f64; 2]>) -> bool {
+        let Some((from, to)) = self.behind else {
+            return false;
+        };
         let (lo, hi) = (envelope.lower(), envelope.upper());
-        [
-            Point::new(lo[0], lo[1]),
-            Point::new(hi[0], lo[1]),
-            Point::new(hi[0], hi[1]),
-            Point::new(lo[0], hi[1]),
-        ]
-        .iter()
-        .all(|&c| self.is_point_behind(c))
+        let v = self.at;
+        let pick = |low: f64, high: f64, take_high: bool| if take_high { high } else { low };
+        // Least to the left of `v -> from`.
+        let (fx, fy) = (from.x - v.x, from.y - v.y);
+        let least_left = Point::new(pick(lo[0], hi[0], fy > 0.0), pick(lo[1], hi[1], fx < 0.0));
+        // Least to the right of `v -> to`.
+        let (tx, ty) = (to.x - v.x, to.y - v.y);
+        let least_right = Point::new(pick(lo[0], hi[0], ty < 0.0), pick(lo[1], hi[1], tx > 0.0));
+        orient(v, from, least_left) == Orientation::Left
+            && orient(v, to, least_right) == Orientation::Right
     }
 
-    /// Whether `p` lies strictly inside the wedge behind the point.
+    /// Whether `p` lies strictly inside the wedge behind the point (convex: left of its
+    /// first ray, right of its last).
     fn is_point_behind(&self, p: Point) -> bool {
-        self.behind
-            .is_some_and(|(from, to)| strictly_inside(self.at, from, to, p))
+        self.behind.is_some_and(|(from, to)| {
+            orient(self.at, from, p) == Orientation::Left
+                && orient(self.at, to, p) == Orientation::Right
+        })
     }
 }
 
@@ -116,27 +147,9 @@ impl<'t> Iterator for ConeStream<'t> {
 
     fn next(&mut self) -> Option<&'t Vertex> {
         while let Some(Reverse(entry)) = self.heap.pop() {
-            match entry.item {
-                Item::Leaf(v) => return Some(v),
-                Item::Node(node) => {
-                    for child in node.children() {
-                        match child {
-                            RTreeNode::Parent(p) => self.push_node(p),
-                            RTreeNode::Leaf(v) => {
-                                let &[x, y] = v.geom();
-                                if self.is_point_behind(Point::new(x, y)) {
-                                    continue;
-                                }
-                                let (dx, dy) = (x - self.at.x, y - self.at.y);
-                                self.heap.push(Reverse(Entry {
-                                    distance_2: dx * dx + dy * dy,
-                                    order: (true, v.data),
-                                    item: Item::Leaf(v),
-                                }));
-                            }
-                        }
-                    }
-                }
+            match entry.node {
+                RTreeNode::Leaf(v) => return Some(v),
+                RTreeNode::Parent(p) => self.push_children(p),
             }
         }
         None
@@ -145,6 +158,7 @@ impl<'t> Iterator for ConeStream<'t> {
 
 #[cfg(test)]
 mod tests {
+    use super::super::fan::strictly_inside;
     use super::*;
 
     fn tree(points: &[Point]) -> RTree<Vertex> {
@@ -208,5 +222,47 @@ mod tests {
         assert_eq!(got, want);
         // Only the vertex itself, its two neighbours and the points outside remain.
         assert_eq!(got.len(), 3 + 50, "{got:?}");
+    }
+
+    /// The two-corner box test agrees with "all four corners strictly inside" on
+    /// random wedges and boxes, degenerate ones (boxes of zero width, corners on a
+    /// ray) included.
+    #[test]
+    fn box_test_matches_the_four_corners() {
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            f64::from((state % 21) as u32) - 10.0
+        };
+        let t = tree(&[Point::new(0.0, 0.0)]);
+        let mut pruned = 0;
+        for _ in 0..20_000 {
+            let at = Point::new(next(), next());
+            let (first, last) = (Point::new(next(), next()), Point::new(next(), next()));
+            if first == at || last == at {
+                continue;
+            }
+            let stream = ConeStream::new(&t, at, (first, last));
+            let (x0, x1, y0, y1) = (next(), next(), next(), next());
+            let envelope = AABB::from_corners([x0.min(x1), y0.min(y1)], [x0.max(x1), y0.max(y1)]);
+            let (lo, hi) = (envelope.lower(), envelope.upper());
+            let corners = [
+                Point::new(lo[0], lo[1]),
+                Point::new(hi[0], lo[1]),
+                Point::new(hi[0], hi[1]),
+                Point::new(lo[0], hi[1]),
+            ];
+            let want =
+                stream.behind.is_some() && corners.iter().all(|&c| stream.is_point_behind(c));
+            assert_eq!(
+                stream.is_behind(&envelope),
+                want,
+                "{at:?} {first:?} {last:?} {envelope:?}"
+            );
+            pruned += usize::from(want);
+        }
+        assert!(pruned > 1000, "{pruned}");
     }
 }
