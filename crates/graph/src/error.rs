@@ -40,6 +40,19 @@ pub enum PlanError {
     /// The decomposition is not a consistent cell complex.
     #[error("inconsistent decomposition: {0}")]
     InvalidDecomposition(#[from] DecompositionError),
+    /// The global search did more work than its budget allows
+    /// ([`Navigator::with_max_work`](crate::Navigator::with_max_work)) without reaching
+    /// the goal, and stopped.
+    #[error(
+        "the global search stopped after {work} units of work (cell vertices looked at) without \
+         reaching the goal: over the budget of {budget} (max_work)"
+    )]
+    SearchBudget {
+        /// The units done when it stopped (at least `budget`).
+        work: u64,
+        /// The budget it went over.
+        budget: u64,
+    },
 }
 
 /// What is wrong with a [`Decomposition`](rcpso_geometry::Decomposition) that is not a
@@ -131,6 +144,15 @@ mod tests {
         assert_eq!(
             e.to_string(),
             "the path piece from (1, 2.5) to (-3, 4) cannot be traced through the cells"
+        );
+        let e = PlanError::SearchBudget {
+            work: 1_000_000_007,
+            budget: 1_000_000_000,
+        };
+        assert_eq!(
+            e.to_string(),
+            "the global search stopped after 1000000007 units of work (cell vertices looked at) \
+             without reaching the goal: over the budget of 1000000000 (max_work)"
         );
         let e = DecompositionError::RunawayExpansion {
             from: Point::new(0.5, 0.0),

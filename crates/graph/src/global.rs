@@ -24,7 +24,7 @@ use crate::corridor::Corridor;
 use crate::error::{DecompositionError, PlanError};
 use crate::mesh::Mesh;
 use crate::network::check_finite;
-use crate::polyanya::{Cells, Least, Scratch, push_link, search};
+use crate::polyanya::{Cells, Least, Limits, Scratch, Stop, push_link, search};
 use crate::visibility::{Expander, Node, Nodes};
 
 /// The shortest collision-free path and the corridor of free links it crosses.
@@ -97,6 +97,7 @@ pub struct Navigator<'d> {
     mesh: Mesh<'d>,
     cells: Cells,
     scratch: Mutex<Scratch>,
+    max_work: u64,
 }
 
 impl<'d> Navigator<'d> {
@@ -117,21 +118,47 @@ impl<'d> Navigator<'d> {
             mesh,
             cells,
             scratch: Mutex::new(Scratch::default()),
+            max_work: u64::MAX,
         })
+    }
+
+    /// This navigator with a work budget per query: a query that has done more than
+    /// `units` units of work without reaching the goal stops with
+    /// [`PlanError::SearchBudget`] instead of running on. Without one (the default,
+    /// `u64::MAX`) a query always runs to its end; see [`Navigator::shortest_path`] for
+    /// how long that can take.
+    ///
+    /// A unit is a cell vertex looked at: each search node of the Polyanya search, and
+    /// each view cone of the visibility-graph search it hands over to, counts the
+    /// vertices of the cell it looks into.
+    #[must_use]
+    pub fn with_max_work(mut self, units: u64) -> Self {
+        self.max_work = units;
+        self
+    }
+
+    /// The work budget per query ([`Navigator::with_max_work`]).
+    pub fn max_work(&self) -> u64 {
+        self.max_work
     }
 
     /// The shortest collision-free path from `start` to `goal`, with its corridor (see
     /// [`global_shortest_path`]).
     ///
     /// # Errors
-    /// As [`global_shortest_path`].
+    /// As [`global_shortest_path`], and [`PlanError::SearchBudget`] past the budget of
+    /// [`Navigator::with_max_work`].
     ///
     /// # Complexity
-    /// Point location O(cells in the point's grid bucket), then the search: each expansion costs the size
-    /// of one cell, each open-list operation O(log N); it expands the search nodes whose
-    /// f = g + h is below the optimal length (each corner as a root once per improvement
-    /// of its g), in practice the cells near the optimal path. The corridor costs
-    /// O(links) plus the fans at the bends.
+    /// Point location O(cells in the point's grid bucket), then the search: each
+    /// expansion costs the size of one cell, each open-list operation O(log N); it
+    /// expands the search nodes whose f = g + h is below the optimal length (each
+    /// corner as a root once per improvement of its g), in practice the cells near the
+    /// optimal path. Past eight nodes per cell vertex (many thin cells round one
+    /// obstacle: each bend's view crosses O(n) cells) it hands over to the
+    /// visibility-graph search, O(n³) for n cell vertices in the worst case. Either way
+    /// at most [`Navigator::max_work`] units. The corridor costs O(links) plus the fans
+    /// at the bends.
     pub fn shortest_path(&self, start: Point, goal: Point) -> Result<GlobalPath, PlanError> {
         check_finite(start, goal)?;
         let mut own = None;
@@ -140,7 +167,11 @@ impl<'d> Navigator<'d> {
             Some(s) => s,
             None => own.insert(Scratch::default()),
         };
-        let found = search(&self.mesh, &self.cells, scratch, start, goal);
+        let limits = Limits {
+            hand_over: self.cells.hand_over,
+            budget: self.max_work,
+        };
+        let found = search(&self.mesh, &self.cells, scratch, start, goal, limits);
         drop(guard);
         match found {
             Ok(found) => Ok(assemble(
@@ -152,13 +183,15 @@ impl<'d> Navigator<'d> {
             )),
             // Polyanya's cones multiply on meshes of many thin cells round one obstacle
             // (MAKLINK's wall links round a circle of n vertices: each bend's view
-            // crosses O(n) cells); past its node budget the visibility-graph search,
+            // crosses O(n) cells); past `hand_over` nodes the visibility-graph search,
             // which gives the same path bit for bit (tests/it/reference.rs), takes
-            // over on the same mesh, with its own budget for broken meshes.
-            Err(PlanError::InvalidDecomposition(DecompositionError::RunawayExpansion {
-                ..
-            })) => visibility_on_mesh(&self.mesh, start, goal),
-            Err(e) => Err(e),
+            // over on the same mesh, with what is left of the budget (and a cap per
+            // expansion for broken meshes).
+            Err(Stop::HandOver { work }) => {
+                let mut expander = Expander::new(&self.mesh, work, self.max_work);
+                visibility_on_mesh(&self.mesh, &mut expander, start, goal)
+            }
+            Err(Stop::Plan(e)) => Err(e),
         }
     }
 }
@@ -209,16 +242,23 @@ pub fn visibility_graph_shortest_path(
     goal: Point,
 ) -> Result<GlobalPath, PlanError> {
     check_finite(start, goal)?;
-    visibility_on_mesh(&Mesh::new(decomposition)?, start, goal)
+    let mesh = Mesh::new(decomposition)?;
+    let mut expander = Expander::new(&mesh, 0, u64::MAX);
+    visibility_on_mesh(&mesh, &mut expander, start, goal)
 }
 
-/// [`visibility_graph_shortest_path`] on a mesh already built.
-fn visibility_on_mesh(mesh: &Mesh<'_>, start: Point, goal: Point) -> Result<GlobalPath, PlanError> {
+/// [`visibility_graph_shortest_path`] on a mesh already built, with `expander`'s
+/// budget.
+fn visibility_on_mesh(
+    mesh: &Mesh<'_>,
+    expander: &mut Expander,
+    start: Point,
+    goal: Point,
+) -> Result<GlobalPath, PlanError> {
     let nodes = Nodes::new(mesh, start, goal)?;
-    let mut expander = Expander::new(mesh);
-    let path = astar(&nodes, &mut expander)?;
+    let path = astar(&nodes, expander)?;
     let points: Vec<Point> = path.iter().map(|&v| nodes.position(v)).collect();
-    let links = corridor_links(&nodes, &mut expander, &path)?;
+    let links = corridor_links(&nodes, expander, &path)?;
     Ok(assemble(mesh.dec, start, goal, points, links))
 }
 
@@ -309,7 +349,7 @@ fn corridor_links(
     nodes: &Nodes<'_, '_>,
     expander: &mut Expander,
     path: &[Node],
-) -> Result<Vec<usize>, DecompositionError> {
+) -> Result<Vec<usize>, PlanError> {
     let mut links: Vec<usize> = Vec::new();
     let push = push_link;
     let mut arrival: Option<usize> = None;
@@ -327,7 +367,8 @@ fn corridor_links(
             return Err(DecompositionError::UntraceablePiece {
                 from: nodes.position(u),
                 to: nodes.position(v),
-            });
+            }
+            .into());
         };
         let (departure, chain, here) = expander.chain(frame);
         if let Some(a) = arrival

@@ -227,17 +227,25 @@ pub(crate) struct Expander {
     frames: Vec<Frame>,
     stack: Vec<usize>,
     cap: usize,
+    /// The work done so far: units counted before (`work` of [`Expander::new`]) plus,
+    /// for every cone looked at by every expansion, its cell's vertices.
+    work: u64,
+    /// The most work allowed in all.
+    budget: u64,
 }
 
 impl Expander {
     /// Buffers for expansions in `mesh`, with a budget of cones per expansion that only
-    /// a broken mesh exhausts.
-    pub(crate) fn new(mesh: &Mesh<'_>) -> Self {
+    /// a broken mesh exhausts, and a budget of `budget` units in all, `work` of them
+    /// done already (a unit per vertex of each cell a cone looks into).
+    pub(crate) fn new(mesh: &Mesh<'_>, work: u64, budget: u64) -> Self {
         let edges: usize = mesh.across.iter().map(Vec::len).sum();
         Expander {
             frames: Vec::new(),
             stack: Vec::new(),
             cap: edges.saturating_mul(edges).clamp(1 << 16, 1 << 22),
+            work,
+            budget,
         }
     }
 
@@ -249,8 +257,9 @@ impl Expander {
     /// `target` are followed. `seen` returns `true` to stop.
     ///
     /// # Errors
-    /// [`DecompositionError::RunawayExpansion`] when the cones do not stop (the cells
-    /// are not convex or overlap).
+    /// [`DecompositionError::RunawayExpansion`] when the cones of one expansion do not
+    /// stop (the cells are not convex or overlap); [`PlanError::SearchBudget`] when the
+    /// work in all goes over the budget.
     ///
     /// # Complexity
     /// Proportional to the cones pushed times their cells' sizes: about the size of the
@@ -262,7 +271,7 @@ impl Expander {
         from: Node,
         target: Option<Point>,
         mut seen: impl FnMut(Node, usize) -> bool,
-    ) -> Result<(), DecompositionError> {
+    ) -> Result<(), PlanError> {
         let mesh = nodes.mesh;
         self.frames.clear();
         self.stack.clear();
@@ -311,6 +320,13 @@ impl Expander {
             let cell = frame.cell;
             let vs = mesh.dec.cells[cell].polygon.vertices();
             let m = vs.len();
+            self.work += m as u64;
+            if self.work > self.budget {
+                return Err(PlanError::SearchBudget {
+                    work: self.work,
+                    budget: self.budget,
+                });
+            }
             for (j, &x) in vs.iter().enumerate() {
                 if let Some(id) = mesh.vertex_id[cell][j] {
                     let visible = match frame.cone {
@@ -350,7 +366,8 @@ impl Expander {
                     return Err(DecompositionError::RunawayExpansion {
                         from: q,
                         cones: self.frames.len(),
-                    });
+                    }
+                    .into());
                 }
                 self.frames.push(Frame {
                     cell: acr.cell,

@@ -4,9 +4,7 @@
 use std::time::Instant;
 
 use rcpso_geometry::{Decomposition, Map};
-use rcpso_graph::{
-    Corridor, GlobalPath, NetworkPath, dijkstra_path, exact_corridor, global_shortest_path,
-};
+use rcpso_graph::{Corridor, GlobalPath, Navigator, NetworkPath, dijkstra_path, exact_corridor};
 use rcpso_optimizer::{Iteration, Observer, acs, pso};
 
 use crate::budget;
@@ -25,7 +23,10 @@ use crate::settings::{Algorithm, CorridorChoice, PlanSettings};
 /// [`PlanningError::Plan`] when there is no collision-free path (or start or goal is
 /// not free); [`PlanningError::Optimizer`] for invalid optimizer settings;
 /// [`PlanningError::OverBudget`] when the optimizer would do more work than
-/// [`PlanSettings::max_work`] (before it starts).
+/// [`PlanSettings::max_work`] (before it starts); [`PlanningError::Plan`] with
+/// [`rcpso_graph::PlanError::SearchBudget`] when the global search (with
+/// [`PlanSettings::with_global`] or the global corridor) does more than
+/// [`PlanSettings::max_work`] units ([`Navigator::with_max_work`]).
 pub fn plan(
     map: &Map,
     decomposition: &Decomposition,
@@ -34,11 +35,8 @@ pub fn plan(
     let dijkstra: NetworkPath = dijkstra_path(decomposition, map.start(), map.goal())?;
     let global: Option<GlobalPath> =
         if settings.with_global || settings.corridor == CorridorChoice::Global {
-            Some(global_shortest_path(
-                decomposition,
-                map.start(),
-                map.goal(),
-            )?)
+            let navigator = Navigator::new(decomposition)?.with_max_work(settings.max_work);
+            Some(navigator.shortest_path(map.start(), map.goal())?)
         } else {
             None
         };

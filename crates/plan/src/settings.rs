@@ -72,7 +72,10 @@ pub struct PlanSettings {
     /// Whether to compute the global optimum even when the corridor is Dijkstra's.
     pub with_global: bool,
     /// The most work units the optimizer may do ([`crate::budget`]); a run over it is
-    /// refused before it starts. Default [`DEFAULT_MAX_WORK`]. Left out of the
+    /// refused before it starts. The global search, when there is one, has the same
+    /// budget in its own units (search nodes and view cones,
+    /// [`rcpso_graph::Navigator::with_max_work`]) and stops when it is spent. Default
+    /// [`DEFAULT_MAX_WORK`]. Left out of the
     /// serialized settings when it is the default (and read as the default when absent).
     #[serde(
         default = "default_max_work",

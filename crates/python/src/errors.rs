@@ -104,9 +104,10 @@ fn place_of(kind: &MapErrorKind) -> (Option<usize>, Option<usize>) {
 pub fn plan_error(e: &PlanError) -> PyErr {
     match e {
         PlanError::Unreachable => NoPathError::new_err(e.to_string()),
-        PlanError::NonFinite | PlanError::StartNotFree(_) | PlanError::GoalNotFree(_) => {
-            PyValueError::new_err(e.to_string())
-        }
+        PlanError::NonFinite
+        | PlanError::StartNotFree(_)
+        | PlanError::GoalNotFree(_)
+        | PlanError::SearchBudget { .. } => PyValueError::new_err(e.to_string()),
         _ => PyRuntimeError::new_err(e.to_string()),
     }
 }

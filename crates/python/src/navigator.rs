@@ -8,6 +8,7 @@ use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray2};
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
 use rayon::prelude::*;
+use rcpso_plan::DEFAULT_MAX_WORK;
 use rcpso_plan::geometry::{Decomposition, Point};
 use rcpso_plan::graph::{GlobalPath, Navigator, PlanError};
 
@@ -27,11 +28,13 @@ self_cell::self_cell!(
 );
 
 /// Shortest collision-free paths on one map: the mesh of its decomposition is built
-/// once, then every query is the global optimum between two points (A* over the
-/// visibility graph, found through the convex cells).
+/// once, then every query is the global optimum between two points (the Polyanya
+/// search over the convex cells).
 ///
-/// `Navigator(map, decomposition="auto")`; `decomposition` may also be a
-/// `Decomposition` from `map.decompose()`.
+/// `Navigator(map, decomposition="auto", max_work=None)`; `decomposition` may also be a
+/// `Decomposition` from `map.decompose()`; `max_work` is the work budget of each query
+/// (None: 10⁹ units, cell vertices looked at, about 10–15 s of CPU time at most): a
+/// query past it raises ValueError.
 #[pyclass(name = "Navigator", module = "rcpso", frozen)]
 pub struct PyNavigator {
     inner: Owned,
@@ -102,7 +105,10 @@ fn batch_errors(results: Vec<Result<GlobalPath, PlanError>>) -> PyResult<Vec<Opt
             Ok(p) => Ok(Some(p)),
             Err(PlanError::Unreachable) => Ok(None),
             Err(
-                e @ (PlanError::NonFinite | PlanError::StartNotFree(_) | PlanError::GoalNotFree(_)),
+                e @ (PlanError::NonFinite
+                | PlanError::StartNotFree(_)
+                | PlanError::GoalNotFree(_)
+                | PlanError::SearchBudget { .. }),
             ) => Err(value_error(format!("pair {i}: {e}"))),
             Err(e) => Err(PyRuntimeError::new_err(format!("pair {i}: {e}"))),
         })
@@ -125,12 +131,14 @@ impl PyNavigator {
 #[pymethods]
 impl PyNavigator {
     #[new]
-    #[pyo3(signature = (map, decomposition = None))]
+    #[pyo3(signature = (map, decomposition = None, max_work = None))]
     fn new(
         py: Python<'_>,
         map: &PyMap,
         decomposition: Option<&Bound<'_, PyAny>>,
+        max_work: Option<u64>,
     ) -> PyResult<Self> {
+        let max_work = max_work.unwrap_or(DEFAULT_MAX_WORK);
         let d = match decomposition {
             None => map.decomposition(py, Method::Auto)?,
             Some(obj) => {
@@ -142,7 +150,7 @@ impl PyNavigator {
             }
         };
         let inner = py
-            .detach(|| Owned::try_new(d, |d| Navigator::new(d)))
+            .detach(|| Owned::try_new(d, |d| Ok(Navigator::new(d)?.with_max_work(max_work))))
             .map_err(|e| plan_error(&e))?;
         Ok(PyNavigator { inner })
     }

@@ -71,6 +71,17 @@ def test_paper_map_from_every_decomposition():
     assert "Navigator" in repr(rcpso.Navigator(m, "cdt"))
 
 
+def test_a_query_over_its_work_budget_raises_value_error():
+    m = rcpso.Map.load(MAPS / "paper.toml")
+    with pytest.raises(ValueError, match=r"the global search stopped after \d+ units .* budget of 10 \(max_work\)"):
+        rcpso.Navigator(m, max_work=10).shortest_path(m.start, m.goal)
+    starts, goals = np.array([m.start]), np.array([m.goal])
+    with pytest.raises(ValueError, match="pair 0: the global search stopped"):
+        rcpso.Navigator(m, max_work=10).lengths(starts, goals)
+    within = rcpso.Navigator(m, max_work=10_000).shortest_path(m.start, m.goal).length
+    assert within == rcpso.Navigator(m).shortest_path(m.start, m.goal).length
+
+
 def test_batches_equal_single_queries():
     m = rcpso.Map.from_toml(rcpso.generate_toml(100, seed=5))
     starts, goals = random_pairs(m, 50, 2)

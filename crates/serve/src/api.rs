@@ -312,6 +312,7 @@ pub async fn scen(
 ) -> Result<Json<ScenResponse>, ApiError> {
     let request = read(&state, &headers, body)?;
     let limit = state.config.max_queries;
+    let max_work = state.config.max_work;
     if request.queries.is_empty() || request.queries.len() > limit {
         return Err(ApiError::bad_request(format!(
             "{SOURCE}: queries: {} given; give 1 to {limit}",
@@ -324,8 +325,9 @@ pub async fn scen(
             let clock = Instant::now();
             let loaded = input::load_map(&request)?;
             let d = input::decompose(&loaded, &request)?;
-            let navigator =
-                Navigator::new(&d).map_err(|e| ApiError::internal(format!("{SOURCE}: {e}")))?;
+            let navigator = Navigator::new(&d)
+                .map_err(|e| ApiError::internal(format!("{SOURCE}: {e}")))?
+                .with_max_work(max_work);
             let preprocess_ms = clock.elapsed().as_secs_f64() * 1e3;
             let mut queries = Vec::with_capacity(request.queries.len());
             for (i, q) in request.queries.iter().enumerate() {
@@ -333,6 +335,11 @@ pub async fn scen(
                 let path = match navigator.shortest_path(q.start, q.goal) {
                     Ok(path) => Some(path),
                     Err(PlanError::Unreachable) => None,
+                    Err(e @ PlanError::SearchBudget { .. }) => {
+                        return Err(ApiError::unprocessable(format!(
+                            "{SOURCE}: queries[{i}]: {e}"
+                        )));
+                    }
                     Err(e) => {
                         return Err(ApiError::bad_request(format!(
                             "{SOURCE}: queries[{i}]: {e}"

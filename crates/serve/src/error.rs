@@ -70,6 +70,9 @@ impl ApiError {
             PlanningError::OverBudget { .. } => Self::unprocessable(format!(
                 "{e}; ask for less work (fewer particles, iterations or a shorter corridor)"
             )),
+            PlanningError::Plan(PlanError::SearchBudget { .. }) => {
+                Self::unprocessable(format!("request: {e}"))
+            }
             PlanningError::Plan(_) | PlanningError::Optimizer(_) | PlanningError::Map(_) => {
                 Self::bad_request(format!("request: {e}"))
             }

@@ -15,7 +15,7 @@
 //! Limits ([`Config`]): request bodies over [`Config::max_body`] are answered 413; bad
 //! JSON, TOML and maps 400 with the messages of the command line (the map file is
 //! called `request`); runs over the work budget [`Config::max_work`] 422 before they
-//! start; at most [`Config::workers`] runs at once on tokio's blocking pool, at most
+//! start (a global search 422 when it has spent it); at most [`Config::workers`] runs at once on tokio's blocking pool, at most
 //! [`Config::queue`] more waiting, the rest 503; a run not answered within
 //! [`Config::time_limit`] 503 (its thread finishes, bounded by the work budget); a panic
 //! in a handler 500 and logged on stderr. Errors are JSON: `{"error": KIND, "message":
@@ -57,8 +57,10 @@ pub struct Config {
     pub maps: MapStore,
     /// The largest request body, in bytes (default 8 MiB); larger ones are answered 413.
     pub max_body: usize,
-    /// The most work units one optimizer run may do ([`rcpso_plan::budget`]); a request
-    /// may ask for less (`max_work`), never more. Default 10⁸ (about 0.6 s of CPU).
+    /// The most work units one optimizer run may do ([`rcpso_plan::budget`]), and one
+    /// global search (`Navigator::with_max_work` of rcpso-graph); a request may ask for
+    /// less (`max_work`), never more. Default 10⁸ (about 0.6 s of CPU for an optimizer,
+    /// 1.5 s for a search).
     pub max_work: u64,
     /// Runs at once (default: the machine's cores).
     pub workers: usize,

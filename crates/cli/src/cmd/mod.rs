@@ -33,6 +33,20 @@ pub(crate) fn refuse_overwriting_inputs(output: &Path, inputs: &[&Path]) -> Resu
     }
 }
 
+/// A global search over its budget, in words: where (the map, or a scenario's line), what stopped, and the flag to
+/// change it (ten times the budget, as a next step: how much more a search needs is not
+/// known until it ends).
+pub(crate) fn search_budget(
+    at: &dyn std::fmt::Display,
+    e: &dyn std::fmt::Display,
+    budget: u64,
+) -> anyhow::Error {
+    anyhow::anyhow!(
+        "{at}: {e}; to search further, raise the budget with --max-work (e.g. --max-work {})",
+        budget.saturating_mul(10)
+    )
+}
+
 /// Writes `text` to `path`, and says on stderr what was written (`what`). A file that
 /// cannot be written is an output failure (exit 3).
 pub(crate) fn write_file(path: &Path, text: &str, what: &str) -> Result<(), Failure> {

@@ -101,7 +101,8 @@ pub(crate) struct Args {
     w_max: f64,
     /// The most work units the optimizer may do (RCPSO, PSO: particles × iterations ×
     /// links; ACS: links × 11 × (ants × iterations + 11) + ants × iterations × links²);
-    /// a run over it is refused before it starts (exit 2).
+    /// a run over it is refused before it starts (exit 2). The global search has the
+    /// same budget in search nodes and view cones, and stops with exit 2 past it.
     #[arg(long, value_name = "N", default_value_t = DEFAULT_MAX_WORK)]
     max_work: u64,
     /// Also compute the global shortest path (always done with --corridor global).
@@ -247,6 +248,9 @@ pub(crate) fn run(args: Args, given: &ArgMatches) -> Result<(), Failure> {
              parts of the free space",
             args.input.map.display()
         )),
+        PlanningError::Plan(PlanError::SearchBudget { budget, .. }) => {
+            bad_input(super::search_budget(&args.input.map.display(), &e, budget))
+        }
         PlanningError::Plan(_) | PlanningError::Optimizer(_) | PlanningError::Map(_) => {
             bad_input(e)
         }

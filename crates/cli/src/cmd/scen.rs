@@ -1,4 +1,5 @@
-//! `rcpso scen MAP SCEN [--json] [--limit N]`: a scenario file's queries on one map.
+//! `rcpso scen MAP SCEN [--json] [--limit N] [--max-work N]`: a scenario file's queries
+//! on one map.
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -6,6 +7,7 @@ use std::time::Instant;
 
 use anyhow::{Context as _, anyhow};
 use rcpso_formats::{Query, ScenError, parse_scen};
+use rcpso_plan::DEFAULT_MAX_WORK;
 use rcpso_plan::geometry::Point;
 use rcpso_plan::graph::{Navigator, PlanError};
 use serde::Serialize;
@@ -35,6 +37,10 @@ pub(crate) struct Args {
     /// Run only the first N queries.
     #[arg(long, value_name = "N")]
     limit: Option<usize>,
+    /// The most work units (search nodes and view cones) one query may do; a query past
+    /// it stops the run with exit 2, naming its line.
+    #[arg(long, value_name = "N", default_value_t = DEFAULT_MAX_WORK)]
+    max_work: u64,
 }
 
 /// `rcpso scen --json`.
@@ -87,9 +93,13 @@ pub(crate) fn run(args: Args) -> Result<(), Failure> {
     let clock = Instant::now();
     let source = load::read(&args.input)?;
     let d = source.decomposition(args.decomposition.decomposition)?;
-    let navigator = Navigator::new(&d).map_err(|e| {
-        Failure::Internal(anyhow::Error::new(e).context(format!("{}", args.input.map.display())))
-    })?;
+    let navigator = Navigator::new(&d)
+        .map_err(|e| {
+            Failure::Internal(
+                anyhow::Error::new(e).context(format!("{}", args.input.map.display())),
+            )
+        })?
+        .with_max_work(args.max_work);
     let preprocess_ms = clock.elapsed().as_secs_f64() * 1e3;
     // On a grid map a query names cells: the robot stands at their centres.
     let offset = if source.is_grid() { 0.5 } else { 0.0 };
@@ -150,6 +160,10 @@ fn run_query(
         Err(PlanError::Unreachable) => None,
         Err(e @ (PlanError::StartNotFree(_) | PlanError::GoalNotFree(_))) => {
             return Err(bad_input(anyhow!("{scen}:{}: {e}", q.line)));
+        }
+        Err(e @ PlanError::SearchBudget { budget, .. }) => {
+            let at = format!("{scen}:{}", q.line);
+            return Err(bad_input(super::search_budget(&at, &e, budget)));
         }
         Err(e) => {
             return Err(Failure::Internal(

@@ -4,7 +4,7 @@
 use std::fs::{File, OpenOptions};
 use std::process::{Command, Stdio};
 
-use crate::{rcpso, stderr, workspace};
+use crate::{rcpso, stderr, stdout, temp_map, workspace};
 
 /// The reliability issue's adversarial map: a 5,000-vertex circle of radius 10⁻³ whose
 /// Dijkstra corridor has 2,500 wall links of length ~180 (ACS used to take 20 s on it).
@@ -63,6 +63,53 @@ fn a_budget_at_the_work_runs_and_one_below_is_refused() {
     assert_eq!(json["result"]["p"].as_array().unwrap().len(), 2_500);
     // The swarm on the same corridor is well within the default budget.
     let o = rcpso(&["plan", CORRIDOR_MAP, "--iterations", "20"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+/// The global search stops past the same budget, in its own units, and says how to go
+/// on; a budget that suffices plans. `rcpso scen` names the query's line.
+#[test]
+fn a_global_search_over_the_budget_stops_with_exit_2_and_the_flag() {
+    let run = |budget: &str| {
+        rcpso(&[
+            "plan",
+            "maps/paper.toml",
+            "--corridor",
+            "global",
+            "--optimizer",
+            "exact",
+            "--max-work",
+            budget,
+        ])
+    };
+    let o = run("10");
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(o.stdout.is_empty());
+    let err = stderr(&o);
+    for needle in [
+        "maps/paper.toml: the global search stopped after ",
+        "units of work (cell vertices looked at) without reaching the goal",
+        "over the budget of 10 (max_work)",
+        "raise the budget with --max-work (e.g. --max-work 100)",
+    ] {
+        assert!(err.contains(needle), "{needle:?} not in {err}");
+    }
+    let o = run("100000");
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("437.7698"), "{}", stdout(&o));
+    let scen = temp_map(
+        "budget.scen",
+        "version 1\n0\tl\t4\t4\t3.5\t0.5\t0.5\t3.5\t5.5355339\n",
+    );
+    let scen = scen.to_string_lossy().into_owned();
+    let o = rcpso(&["scen", "maps/l-corridor.mesh", &scen, "--max-work", "2"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let err = stderr(&o);
+    assert!(
+        err.contains(&format!("{scen}:2: the global search stopped")),
+        "{err}"
+    );
+    let o = rcpso(&["scen", "maps/l-corridor.mesh", &scen]);
     assert!(o.status.success(), "{}", stderr(&o));
 }
 

@@ -269,3 +269,17 @@ proptest! {
         }
     }
 }
+
+/// A free pocket enclosed by three overlapping triangles touches their union at a
+/// point, where a link of the free space round them starts: sound, pocket included.
+#[test]
+fn a_free_pocket_touching_its_obstacle_at_a_point_decomposes() {
+    let text = include_str!("data/pocket-touching-its-obstacle.toml");
+    let (map, d) = invariants::sound_file(text, "pocket-touching-its-obstacle.toml");
+    assert!(!map.is_rectangular());
+    // The pocket is a free component of its own, sharing the point with the obstacle.
+    let pinch = Point::new(312.8760901233237, 148.80580027062564);
+    assert_eq!(d.boundary.len(), 2);
+    assert!(d.boundary.iter().any(|r| r.vertices().contains(&pinch)));
+    assert!(d.links.iter().any(|l| l.from == pinch || l.to == pinch));
+}

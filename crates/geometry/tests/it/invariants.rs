@@ -89,6 +89,39 @@ fn leaves_outward(u: Point, v: Point, w: Point, q: Point) -> bool {
     }
 }
 
+/// `ring` counter-clockwise.
+fn counter_clockwise(ring: &[Point]) -> Vec<Point> {
+    let mut ring = ring.to_vec();
+    if shoelace2(&ring) < 0.0 {
+        ring.reverse();
+    }
+    ring
+}
+
+/// Whether the segment from `end` towards `other` starts in the free space: just past
+/// `end` it is inside an odd number of the counter-clockwise `rings` (and the walls'
+/// rectangle when `walls`). A ring through `end` counts once per corner it has there
+/// whose inside (a wedge) the segment enters; a ring `end` is not on counts when it
+/// holds `end`; `end` inside a ring's edge is not a link's end (false).
+fn starts_free(rings: &[Vec<Point>], walls: bool, end: Point, other: Point) -> bool {
+    let mut count = usize::from(walls);
+    for ring in rings {
+        let n = ring.len();
+        let corners: Vec<usize> = (0..n).filter(|&k| ring[k] == end).collect();
+        if corners.is_empty() {
+            match inside(ring, end) {
+                Some(holds) => count += usize::from(holds),
+                None => return false,
+            }
+        }
+        for k in corners {
+            let (u, v, w) = (ring[(k + n - 1) % n], ring[k], ring[(k + 1) % n]);
+            count += usize::from(!leaves_outward(u, v, w, other));
+        }
+    }
+    count % 2 == 1
+}
+
 /// Whether the segments `pq` and `rs` are disjoint or meet only at one end that both
 /// have (no crossing, no overlap, no end touching the other's interior).
 fn meet_at_most_at_one_shared_end(p: Point, q: Point, r: Point, s: Point) -> bool {
@@ -120,13 +153,7 @@ pub fn check(d: &Decomposition) -> Result<(), String> {
     let obstacles: Vec<Vec<Point>> = d
         .obstacles
         .iter()
-        .map(|o| {
-            let mut ring = o.vertices().to_vec();
-            if shoelace2(&ring) < 0.0 {
-                ring.reverse();
-            }
-            ring
-        })
+        .map(|o| counter_clockwise(o.vertices()))
         .collect();
     let cells: Vec<&[Point]> = d.cells.iter().map(|c| c.polygon.vertices()).collect();
 
@@ -200,39 +227,23 @@ pub fn check(d: &Decomposition) -> Result<(), String> {
         for (o, ring) in obstacles.iter().enumerate() {
             let n = ring.len();
             for k in 0..n {
-                let (u, v, w) = (ring[(k + n - 1) % n], ring[k], ring[(k + 1) % n]);
-                // Leaving a vertex end outwards.
-                for (end, other) in [(p, q), (q, p)] {
-                    if end == v && !leaves_outward(u, v, w, other) {
-                        return Err(format!("link {i} enters obstacle {o} at vertex {k}"));
-                    }
-                }
                 // Meeting an edge only at its own end.
-                if !meet_at_most_at_one_shared_end(p, q, v, w) {
+                if !meet_at_most_at_one_shared_end(p, q, ring[k], ring[(k + 1) % n]) {
                     return Err(format!("link {i} meets obstacle {o}'s edge {k}"));
                 }
             }
         }
     }
-    // Links meet outer rings only at their own ends, leaving into one of the rings
-    // there (outer rings of components that touch at a point share it).
+    // Each link starts into the free space at both ends (a free pocket may lie in an
+    // obstacle and touch it at a point, as may two obstacles or two outer rings), and
+    // meets outer rings only at its own ends.
+    let mut rings: Vec<Vec<Point>> = obstacles.clone();
+    rings.extend(d.boundary.iter().map(|r| counter_clockwise(r.vertices())));
     for (i, l) in d.links.iter().enumerate() {
         let (p, q) = (l.from, l.to);
         for (end, other) in [(p, q), (q, p)] {
-            let mut at_ring = false;
-            let mut inwards = false;
-            for ring in &d.boundary {
-                let ring = ring.vertices();
-                let n = ring.len();
-                for k in (0..n).filter(|&k| ring[k] == end) {
-                    let (u, v, w) = (ring[(k + n - 1) % n], ring[k], ring[(k + 1) % n]);
-                    at_ring = true;
-                    // Reversed, the ring's inside is the outside it checks.
-                    inwards |= leaves_outward(w, v, u, other);
-                }
-            }
-            if at_ring && !inwards {
-                return Err(format!("link {i} leaves the outer rings at {end:?}"));
+            if !starts_free(&rings, d.boundary.is_empty(), end, other) {
+                return Err(format!("link {i} leaves the free space at {end:?}"));
             }
         }
         for (r, ring) in d.boundary.iter().enumerate() {

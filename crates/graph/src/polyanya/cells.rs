@@ -74,10 +74,10 @@ pub(crate) struct Cells {
     fan: Vec<View>,
     /// Point location: the buckets' grid and, per bucket, the cells whose boxes meet it.
     grid: Grid,
-    /// A budget of nodes per query: eight per cell vertex. A broken mesh exhausts it,
-    /// and so do many thin cells round one obstacle, where the search hands over to
-    /// the visibility graph (`global.rs`).
-    pub(super) cap: usize,
+    /// The nodes a query makes before it hands over to the visibility graph
+    /// (`global.rs`): eight per cell vertex. A broken mesh reaches it, and so do many
+    /// thin cells round one obstacle.
+    pub(crate) hand_over: usize,
 }
 
 /// A uniform grid over the cells' bounding box, about one bucket per cell.
@@ -155,7 +155,7 @@ impl Cells {
                 first: Vec::new(),
                 cells: Vec::new(),
             },
-            cap: total.saturating_mul(8).clamp(1 << 16, 1 << 24),
+            hand_over: total.saturating_mul(8).clamp(1 << 16, 1 << 24),
         };
         let bends: Vec<bool> = (0..mesh.corners.len()).map(|id| mesh.is_bend(id)).collect();
         for &c in &cells.original {

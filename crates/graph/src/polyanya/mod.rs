@@ -32,7 +32,7 @@ use std::collections::BinaryHeap;
 use rcpso_geometry::Point;
 use rcpso_geometry::predicates::{Orientation, orient};
 
-use crate::error::{DecompositionError, PlanError};
+use crate::error::PlanError;
 use crate::mesh::Mesh;
 use crate::visibility::{Ray, clip, in_cone, orient_filtered, turn};
 
@@ -134,9 +134,39 @@ pub(crate) struct Scratch {
     batch: Vec<(f64, Node)>,
     /// Nodes to expand now (a bend's views).
     stack: Vec<u32>,
+    /// The work units done in this query.
+    work: u64,
     /// The cells holding the start and the goal.
     start_cells: Vec<u32>,
     goal_cells: Vec<u32>,
+}
+
+/// Where a search stops short of an answer: at the node count where it hands over to
+/// the visibility graph, or at the work budget.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Limits {
+    /// Hand over past this many nodes.
+    pub hand_over: usize,
+    /// Stop past this many work units (cell vertices of the cells expanded).
+    pub budget: u64,
+}
+
+/// Why a search ended without a path.
+#[derive(Debug)]
+pub(crate) enum Stop {
+    /// No path, a point not free, or the work budget spent.
+    Plan(PlanError),
+    /// More than [`Limits::hand_over`] nodes, after `work` units.
+    HandOver {
+        /// The work units done.
+        work: u64,
+    },
+}
+
+impl From<PlanError> for Stop {
+    fn from(e: PlanError) -> Self {
+        Stop::Plan(e)
+    }
 }
 
 /// The result of a search: the path's points (start, bends, goal) and the links it
@@ -150,8 +180,9 @@ pub(crate) struct Found {
 ///
 /// # Errors
 /// [`PlanError::StartNotFree`] / [`PlanError::GoalNotFree`] for a point in no cell;
-/// [`PlanError::Unreachable`]; [`DecompositionError::RunawayExpansion`] when the nodes
-/// exceed a budget only overlapping or non-convex cells reach.
+/// [`PlanError::Unreachable`]; [`PlanError::SearchBudget`] past [`Limits::budget`]
+/// work units, a unit being a vertex of a cell expanded; [`Stop::HandOver`] past
+/// [`Limits::hand_over`] nodes.
 ///
 /// # Complexity
 /// Each expansion costs O(size of the cell); the search expands the nodes whose f is
@@ -164,19 +195,21 @@ pub(crate) fn search(
     scratch: &mut Scratch,
     start: Point,
     goal: Point,
-) -> Result<Found, PlanError> {
+    limits: Limits,
+) -> Result<Found, Stop> {
     let s = scratch;
     let mut start_cells = std::mem::take(&mut s.start_cells);
     let mut goal_cells = std::mem::take(&mut s.goal_cells);
     cells.locate(start, &mut start_cells);
     cells.locate(goal, &mut goal_cells);
     let found = if start_cells.is_empty() {
-        Err(PlanError::StartNotFree(start))
+        Err(PlanError::StartNotFree(start).into())
     } else if goal_cells.is_empty() {
-        Err(PlanError::GoalNotFree(goal))
+        Err(PlanError::GoalNotFree(goal).into())
     } else {
         s.nodes.clear();
         s.roots.clear();
+        s.work = 0;
         s.open.clear();
         if s.best.len() != mesh.corners.len() {
             s.best = vec![f64::INFINITY; mesh.corners.len()];
@@ -187,7 +220,7 @@ pub(crate) fn search(
         for &c in &goal_cells {
             s.goal_cell[c as usize] = true;
         }
-        let found = run(cells, s, start, &start_cells, goal);
+        let found = run(cells, s, start, &start_cells, goal, limits);
         for &c in &goal_cells {
             s.goal_cell[c as usize] = false;
         }
@@ -252,7 +285,8 @@ fn run(
     start: Point,
     start_cells: &[u32],
     goal: Point,
-) -> Result<u32, PlanError> {
+    limits: Limits,
+) -> Result<u32, Stop> {
     s.roots.push(Root {
         at: start,
         corner: NONE,
@@ -282,7 +316,7 @@ fn run(
             key: (kind, index), ..
         }) = s.open.pop()
         else {
-            break Err(PlanError::Unreachable);
+            break Err(PlanError::Unreachable.into());
         };
         stack.clear();
         match kind {
@@ -294,7 +328,7 @@ fn run(
                 stack.extend((first..s.nodes.len()).rev().map(to_u32));
             }
         }
-        if let Err(e) = expand_all(cells, s, &mut stack, goal) {
+        if let Err(e) = expand_all(cells, s, &mut stack, goal, limits) {
             break Err(e);
         }
     };
@@ -305,13 +339,15 @@ fn run(
 /// Expands the nodes on `stack`, and at once every single successor from the same root.
 ///
 /// # Errors
-/// [`DecompositionError::RunawayExpansion`] past the node budget.
+/// [`PlanError::SearchBudget`] past the budget, [`Stop::HandOver`] past the nodes
+/// allowed.
 fn expand_all(
     cells: &Cells,
     s: &mut Scratch,
     stack: &mut Vec<u32>,
     goal: Point,
-) -> Result<(), PlanError> {
+    limits: Limits,
+) -> Result<(), Stop> {
     while let Some(mut at) = stack.pop() {
         loop {
             let n = s.nodes[at as usize];
@@ -320,12 +356,16 @@ fn expand_all(
                 break;
             }
             expand(cells, s, at, goal);
-            if s.nodes.len() >= cells.cap {
-                return Err(DecompositionError::RunawayExpansion {
-                    from: root.at,
-                    cones: s.nodes.len(),
+            s.work += cells.range(n.cell as usize).len() as u64;
+            if s.work > limits.budget {
+                return Err(PlanError::SearchBudget {
+                    work: s.work,
+                    budget: limits.budget,
                 }
                 .into());
+            }
+            if s.nodes.len() > limits.hand_over {
+                return Err(Stop::HandOver { work: s.work });
             }
             // A single successor from the same root: expand it at once.
             match s.batch.as_slice() {

@@ -38,6 +38,23 @@ pub fn random(obstacles: usize, seed: u64, concave_share: f64) -> (Map, Decompos
     (loaded.map, dec)
 }
 
+/// A circle of `n` vertices (radius 400 in a 1000 × 1000 box), decomposed by MAKLINK:
+/// `n` thin cells round it, the wall links of its vertices, where Polyanya's cones
+/// multiply (every bend on the arc sees across O(n) cells).
+pub fn circle(n: u32) -> Decomposition {
+    let circle: Vec<Point> = (0..n)
+        .map(|i| {
+            let a = std::f64::consts::TAU * f64::from(i) / f64::from(n);
+            Point::new(500.0 + 400.0 * a.cos(), 500.0 + 400.0 * a.sin())
+        })
+        .collect();
+    let bounds = rcpso_geometry::Bounds {
+        min: Point::new(0.0, 0.0),
+        max: Point::new(1000.0, 1000.0),
+    };
+    rcpso_geometry::maklink::decompose(&bounds, &[Polygon::new(circle).unwrap()], &[]).unwrap()
+}
+
 /// Whether the closed segment `ab` avoids the interior of `poly` (touching its boundary,
 /// sliding along an edge or passing through a vertex, is allowed).
 pub fn segment_avoids(a: Point, b: Point, poly: &Polygon) -> bool {

@@ -1,5 +1,6 @@
 //! Integration tests of rcpso-graph (one test binary for the crate).
 
+mod budget;
 mod cells;
 mod common;
 mod grid_peer;

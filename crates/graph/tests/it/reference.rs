@@ -9,7 +9,7 @@ use proptest::prelude::*;
 use rcpso_geometry::{Decomposition, Point};
 use rcpso_graph::{Navigator, exact_corridor, visibility_graph_shortest_path};
 
-use crate::common::{collision_free, random};
+use crate::common::{circle, collision_free, random};
 
 /// Compares the two searches between `pairs` on `dec`; returns how many paths bent.
 fn compare(dec: &Decomposition, pairs: &[(Point, Point)]) -> Result<usize, TestCaseError> {
@@ -100,19 +100,7 @@ fn the_comparison_sees_bent_paths() {
 /// with "view cones did not stop", and gives its path exactly.
 #[test]
 fn a_path_round_a_2000_vertex_circle_is_found() {
-    use rcpso_geometry::{Bounds, Polygon, maklink};
-    let n = 2000;
-    let circle: Vec<Point> = (0..n)
-        .map(|i| {
-            let a = std::f64::consts::TAU * f64::from(i) / f64::from(n);
-            Point::new(500.0 + 400.0 * a.cos(), 500.0 + 400.0 * a.sin())
-        })
-        .collect();
-    let bounds = Bounds {
-        min: Point::new(0.0, 0.0),
-        max: Point::new(1000.0, 1000.0),
-    };
-    let dec = maklink::decompose(&bounds, &[Polygon::new(circle).unwrap()], &[]).unwrap();
+    let dec = circle(2000);
     let (s, g) = (Point::new(10.0, 10.0), Point::new(990.0, 990.0));
     let new = Navigator::new(&dec).unwrap().shortest_path(s, g).unwrap();
     let old = visibility_graph_shortest_path(&dec, s, g).unwrap();

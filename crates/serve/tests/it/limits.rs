@@ -174,6 +174,28 @@ async fn runs_over_the_work_budget_are_refused_with_422() {
 }
 
 #[tokio::test]
+async fn a_global_search_over_the_work_budget_is_answered_422() {
+    let app = app();
+    let exact = |settings: serde_json::Value| json!({"map": PAPER, "settings": settings});
+    let over = exact(json!({"optimizer": "exact", "corridor": "global", "max_work": 10}));
+    for path in ["/api/plan", "/api/run", "/api/figure"] {
+        let message = post(&app, path, &over)
+            .await
+            .error(StatusCode::UNPROCESSABLE_ENTITY, "unprocessable");
+        assert!(
+            message.contains("the global search stopped after")
+                && message.contains("over the budget of 10 (max_work)"),
+            "{path}: {message}"
+        );
+    }
+    let within = exact(json!({"optimizer": "exact", "corridor": "global", "max_work": 100000}));
+    assert_eq!(
+        post(&app, "/api/plan", &within).await.status,
+        StatusCode::OK
+    );
+}
+
+#[tokio::test]
 async fn a_full_queue_is_answered_503_and_a_waiting_request_runs_later() {
     let limits = Limits::new(1, 1, Duration::from_secs(5));
     let slot = limits.acquire().await.unwrap();
