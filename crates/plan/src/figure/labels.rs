@@ -6,7 +6,11 @@
 //! link (shortest on screen first: they have the fewest good places), the first candidate
 //! that meets no label placed so far (nor a reserved box: the start and goal markers),
 //! preferring among those the ones that cross no other line, leave no obstacle and stay
-//! inside the map.
+//! inside the map. The labels placed, the lines and the obstacles' boxes are kept in
+//! R-trees, so a candidate looks only at what is near it.
+
+use rstar::primitives::{GeomWithData, Rectangle};
+use rstar::{AABB, RTree};
 
 /// A point on the figure, in pixels (y down).
 pub(super) type Px = (f64, f64);
@@ -69,6 +73,11 @@ impl LabelBox {
         self.x0 < other.x1 && other.x0 < self.x1 && self.y0 < other.y1 && other.y0 < self.y1
     }
 
+    /// The box as an R-tree envelope.
+    fn envelope(&self) -> AABB<[f64; 2]> {
+        AABB::from_corners([self.x0, self.y0], [self.x1, self.y1])
+    }
+
     fn contains_box(&self, other: &LabelBox) -> bool {
         self.x0 <= other.x0 && other.x1 <= self.x1 && self.y0 <= other.y0 && other.y1 <= self.y1
     }
@@ -112,21 +121,43 @@ pub(super) struct Scene<'s> {
     pub reserved: &'s [LabelBox],
 }
 
+/// An R-tree entry: a box and the index of what it bounds.
+type Boxed = GeomWithData<Rectangle<[f64; 2]>, usize>;
+
+/// The R-tree entry of the box with opposite corners `a` and `b`.
+fn boxed(a: Px, b: Px, index: usize) -> Boxed {
+    GeomWithData::new(Rectangle::from_corners([a.0, a.1], [b.0, b.1]), index)
+}
+
 /// The box of each label `texts[i]` for link `links[i]` (its ends on the figure).
 ///
 /// # Complexity
-/// O(n × c × (n + e)) for n links, c = 78 candidates and e lines.
+/// O(n × c × (log(n + e) + k)) for n links, c = 78 candidates, e lines and k the labels,
+/// lines and obstacle boxes met by a candidate's box (O(n + e) in the worst case: every
+/// label in one place); each obstacle whose box holds a candidate's centre costs its
+/// ring's size once more.
 pub(super) fn place(links: &[(Px, Px)], texts: &[String], scene: &Scene<'_>) -> Vec<LabelBox> {
     let screen_length = |&(a, b): &(Px, Px)| (b.0 - a.0).hypot(b.1 - a.1);
     let mut order: Vec<usize> = (0..links.len().min(texts.len())).collect();
     order.sort_by(|&i, &j| screen_length(&links[i]).total_cmp(&screen_length(&links[j])));
     let mut placed: Vec<Option<LabelBox>> = vec![None; order.len()];
-    let mut taken: Vec<LabelBox> = scene.reserved.to_vec();
+    let index = Index::new(scene);
+    let mut boxes: Vec<LabelBox> = scene.reserved.to_vec();
+    let mut taken: RTree<Boxed> = RTree::bulk_load(
+        boxes
+            .iter()
+            .enumerate()
+            .map(|(k, b)| boxed((b.x0, b.y0), (b.x1, b.y1), k))
+            .collect(),
+    );
     for i in order {
         let mut best: Option<((usize, usize), LabelBox)> = None;
         for candidate in candidates(links[i], &texts[i]) {
-            let hits = taken.iter().filter(|t| t.overlaps(&candidate)).count();
-            let score = (hits, clutter(&candidate, scene));
+            let hits = taken
+                .locate_in_envelope_intersecting(&candidate.envelope())
+                .filter(|t| boxes[t.data].overlaps(&candidate))
+                .count();
+            let score = (hits, index.clutter(&candidate, scene));
             if best.is_none_or(|(s, _)| score < s) {
                 best = Some((score, candidate));
             }
@@ -135,11 +166,66 @@ pub(super) fn place(links: &[(Px, Px)], texts: &[String], scene: &Scene<'_>) -> 
             }
         }
         if let Some((_, b)) = best {
-            taken.push(b);
+            taken.insert(boxed((b.x0, b.y0), (b.x1, b.y1), boxes.len()));
+            boxes.push(b);
             placed[i] = Some(b);
         }
     }
     placed.into_iter().flatten().collect()
+}
+
+/// The scene's lines and obstacles' boxes in R-trees.
+struct Index {
+    lines: RTree<Boxed>,
+    areas: RTree<Boxed>,
+}
+
+impl Index {
+    fn new(scene: &Scene<'_>) -> Self {
+        let lines = scene
+            .lines
+            .iter()
+            .enumerate()
+            .map(|(k, &(p, q))| boxed(p, q, k))
+            .collect();
+        let areas = scene
+            .areas
+            .iter()
+            .enumerate()
+            .filter(|(_, ring)| !ring.is_empty())
+            .map(|(k, ring)| {
+                let (mut lo, mut hi) = (ring[0], ring[0]);
+                for &(x, y) in ring {
+                    lo = (lo.0.min(x), lo.1.min(y));
+                    hi = (hi.0.max(x), hi.1.max(y));
+                }
+                boxed(lo, hi, k)
+            })
+            .collect();
+        Index {
+            lines: RTree::bulk_load(lines),
+            areas: RTree::bulk_load(areas),
+        }
+    }
+
+    /// How much a candidate gets in the way: lines crossed, and 2 for sitting on an
+    /// obstacle or reaching out of the map.
+    fn clutter(&self, b: &LabelBox, scene: &Scene<'_>) -> usize {
+        let crossed = self
+            .lines
+            .locate_in_envelope_intersecting(&b.envelope())
+            .filter(|l| {
+                let (p, q) = scene.lines[l.data];
+                b.meets(p, q)
+            })
+            .count();
+        let (x, y) = b.centre();
+        let on_area = self
+            .areas
+            .locate_all_at_point(&[x, y])
+            .any(|a| inside(&scene.areas[a.data], (x, y)));
+        crossed + 2 * usize::from(on_area) + 2 * usize::from(!scene.frame.contains_box(b))
+    }
 }
 
 /// The candidate boxes of a label for link `a`–`b`, most preferred first.
@@ -163,14 +249,6 @@ fn candidates((a, b): (Px, Px), text: &str) -> impl Iterator<Item = LabelBox> + 
             })
         })
     })
-}
-
-/// How much a candidate gets in the way: lines crossed, and 2 for sitting on an obstacle
-/// or reaching out of the map.
-fn clutter(b: &LabelBox, scene: &Scene<'_>) -> usize {
-    let crossed = scene.lines.iter().filter(|&&(p, q)| b.meets(p, q)).count();
-    let on_area = scene.areas.iter().any(|ring| inside(ring, b.centre()));
-    crossed + 2 * usize::from(on_area) + 2 * usize::from(!scene.frame.contains_box(b))
 }
 
 /// Whether `p` is inside the closed ring (even-odd rule).
