@@ -153,11 +153,22 @@ pub(super) fn place(links: &[(Px, Px)], texts: &[String], scene: &Scene<'_>) -> 
     for i in order {
         let mut best: Option<((usize, usize), LabelBox)> = None;
         for candidate in candidates(links[i], &texts[i]) {
+            // Counted only as far as they could still beat the best so far.
+            let (most_hits, most_clutter) = best.map_or((usize::MAX, usize::MAX), |(s, _)| s);
             let hits = taken
                 .locate_in_envelope_intersecting(&candidate.envelope())
                 .filter(|t| boxes[t.data].overlaps(&candidate))
+                .take(most_hits.saturating_add(1))
                 .count();
-            let score = (hits, index.clutter(&candidate, scene));
+            if hits > most_hits {
+                continue;
+            }
+            let limit = if hits < most_hits {
+                usize::MAX
+            } else {
+                most_clutter
+            };
+            let score = (hits, index.clutter(&candidate, scene, limit));
             if best.is_none_or(|(s, _)| score < s) {
                 best = Some((score, candidate));
             }
@@ -209,8 +220,15 @@ impl Index {
     }
 
     /// How much a candidate gets in the way: lines crossed, and 2 for sitting on an
-    /// obstacle or reaching out of the map.
-    fn clutter(&self, b: &LabelBox, scene: &Scene<'_>) -> usize {
+    /// obstacle or reaching out of the map; counted up to `limit` + 1 at most (enough to
+    /// tell it is more than `limit`).
+    fn clutter(&self, b: &LabelBox, scene: &Scene<'_>, limit: usize) -> usize {
+        let (x, y) = b.centre();
+        let on_area = self
+            .areas
+            .locate_all_at_point(&[x, y])
+            .any(|a| inside(&scene.areas[a.data], (x, y)));
+        let fixed = 2 * usize::from(on_area) + 2 * usize::from(!scene.frame.contains_box(b));
         let crossed = self
             .lines
             .locate_in_envelope_intersecting(&b.envelope())
@@ -218,13 +236,9 @@ impl Index {
                 let (p, q) = scene.lines[l.data];
                 b.meets(p, q)
             })
+            .take(limit.saturating_sub(fixed).saturating_add(1))
             .count();
-        let (x, y) = b.centre();
-        let on_area = self
-            .areas
-            .locate_all_at_point(&[x, y])
-            .any(|a| inside(&scene.areas[a.data], (x, y)));
-        crossed + 2 * usize::from(on_area) + 2 * usize::from(!scene.frame.contains_box(b))
+        crossed + fixed
     }
 }
 
