@@ -131,5 +131,5 @@ pub use observer::{Iteration, Observer, Trace};
 pub use problem::{FnProblem, LegProblem, Problem};
 pub use pso::{
     Boundary, Crossover, CrossoverOperator, CrossoverPartner, ParticleSwarm, PsoConfig,
-    RandomFactors, pso,
+    RandomFactors, pso, simd_clone,
 };

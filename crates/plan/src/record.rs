@@ -58,7 +58,8 @@ pub struct ResultRecord {
     pub points: Vec<Point>,
     /// Cost evaluations (0 for the exact optimum).
     pub evaluations: u64,
-    /// Wall-clock time of the optimizer alone, in milliseconds.
+    /// Wall-clock time of the optimizer alone, in milliseconds (the process's one-time
+    /// detection of the processor's features is done before the clock starts).
     pub elapsed_ms: f64,
 }
 

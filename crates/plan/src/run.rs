@@ -5,7 +5,7 @@ use std::time::Instant;
 
 use rcpso_geometry::{Decomposition, Map};
 use rcpso_graph::{Corridor, GlobalPath, Navigator, NetworkPath, dijkstra_path, exact_corridor};
-use rcpso_optimizer::{Iteration, Observer, acs, pso};
+use rcpso_optimizer::{Iteration, Observer, acs, pso, simd_clone};
 
 use crate::budget;
 use crate::error::PlanningError;
@@ -90,6 +90,10 @@ pub fn optimize(
     }
     budget::check(settings, corridor.dimension())?;
     let problem = CorridorProblem::new(corridor);
+    // The process's one-time detection of the processor's features (for the kernels'
+    // SIMD clones) is not part of the run: done here, before the clock starts, if not
+    // done already.
+    std::hint::black_box(simd_clone());
     let started = Instant::now();
     let (p, evaluations, trace) = match settings.algorithm {
         // Start and goal share a cell: the straight segment is the answer, nothing to

@@ -445,6 +445,18 @@ impl Blocks for BlendColumn<'_> {
     }
 }
 
+simd_kernel! {
+    /// The clone the swarm kernels run: `"avx512"`, `"avx2"` or `"sse2"` (dispatched like
+    /// every kernel: the first call in a process detects the processor's features).
+    pub(crate) fn selected_clone() -> &'static str {
+        multiversion::target::match_target! {
+            "x86_64+avx512f+avx512vl+avx512dq+avx512bw" => "avx512",
+            "x86_64+avx2" => "avx2",
+            _ => "sse2",
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use rand::{Rng, SeedableRng};
@@ -605,17 +617,6 @@ mod tests {
         assert!(unit16(0) > 0.0 && unit16(u16::MAX) < 1.0);
     }
 
-    simd_kernel! {
-        /// The clone [`simd_kernel!`] picks, dispatched like every kernel.
-        fn selected_clone() -> &'static str {
-            multiversion::target::match_target! {
-                "x86_64+avx512f+avx512vl+avx512dq+avx512bw" => "avx512",
-                "x86_64+avx2" => "avx2",
-                _ => "sse2",
-            }
-        }
-    }
-
     /// The clone the kernels run is the one the dispatch rule says: the widest the
     /// processor has (AVX-512 only with Ice Lake's extensions, the list `multiversion`
     /// adds), or with the `static-dispatch` feature the widest the build's target
@@ -669,5 +670,6 @@ mod tests {
             println!("the swarm kernels run the {} clone", selected_clone());
         }
         assert_eq!(selected_clone(), expected);
+        assert_eq!(crate::simd_clone(), expected);
     }
 }

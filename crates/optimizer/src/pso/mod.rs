@@ -15,6 +15,18 @@ pub use config::{
 };
 pub use swarm::ParticleSwarm;
 
+/// The SIMD clone the swarm's kernels run on this processor: `"avx512"`, `"avx2"` or
+/// `"sse2"` (with the `static-dispatch` feature, the one the build's target features
+/// enable). Every clone gives the same bits.
+///
+/// The first call in a process, this or a swarm's first kernel, detects the
+/// processor's features once: CPUID, which traps to the hypervisor in a virtual
+/// machine (about 35 µs on the development machine). Calling this before timing a run
+/// leaves that one-time cost out of the run.
+pub fn simd_clone() -> &'static str {
+    kernels::selected_clone()
+}
+
 use crate::error::OptimizerError;
 use crate::executor::{Outcome, run};
 use crate::observer::Observer;
