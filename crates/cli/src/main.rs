@@ -2,9 +2,9 @@
 //!
 //! Exit status: 0 when all went well (a closed stdout pipe included), 2 for bad input (a
 //! map file that cannot be read or is invalid, bad arguments, no collision-free path, a
-//! run over the work budget `--max-work`), 3 when the output cannot be written (stdout or
-//! the `--svg` file: a full disk, a missing directory, no permission), 1 for an internal
-//! error.
+//! run or a global search over the work budget `--max-work`), 3 when the output cannot
+//! be written (stdout or the `--svg` file: a full disk, a missing directory, no
+//! permission), 1 for an internal error.
 #![allow(clippy::print_stdout, clippy::print_stderr)]
 
 mod cmd;
