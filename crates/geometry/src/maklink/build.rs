@@ -1,6 +1,6 @@
 //! The greedy MAKLINK construction: pinned links first, then candidates shortest first.
 
-use std::cmp::{Ordering, Reverse};
+use std::cmp::Reverse;
 use std::collections::{BinaryHeap, HashMap, HashSet};
 
 use rstar::RTree;
@@ -8,6 +8,7 @@ use rstar::primitives::GeomWithData;
 
 use super::fan::Fan;
 use super::index::SegmentIndex;
+use super::queue::{Kind, Queued};
 use super::{Link, LinkEnd, LinkKind, PinnedLinkError, PinnedLinkProblem, Wall};
 use crate::predicates::{Orientation, SegmentContact, orient, segment_contact};
 use crate::{Bounds, PinnedLink, Point, Polygon, point_key};
@@ -418,18 +419,13 @@ impl<'a> FreeSpace<'a> {
             needy += 1;
             needy_ids.push(g);
             let p = self.positions[g];
-            for (i, &(wall, q)) in wall_points.iter().enumerate() {
-                heap.push(Reverse(Candidate::new(
+            for (i, &(_, q)) in wall_points.iter().enumerate() {
+                heap.push(Reverse(Queued::new(
                     nalgebra::distance(&p, &q),
-                    Kind::WallPoint(g, wall, q, i),
+                    Kind::WallPoint(g, i),
                 )));
             }
-            for (wall, foot) in self.wall_feet(p) {
-                heap.push(Reverse(Candidate::new(
-                    nalgebra::distance(&p, &foot),
-                    Kind::Wall(g, wall, foot),
-                )));
-            }
+            self.push_foot(&mut heap, g, None);
             let rays = self.fans[g].rays();
             let free = (rays[0], rays[rays.len() - 1]);
             let mut stream = super::cone::ConeStream::new(&tree, p, free);
@@ -440,9 +436,15 @@ impl<'a> FreeSpace<'a> {
             let Some(Reverse(cand)) = heap.pop() else {
                 break;
             };
-            let (a, b, source) = match cand.kind {
-                Kind::Wall(g, wall, foot) | Kind::WallPoint(g, wall, foot, _) => {
+            let kind = cand.kind();
+            let (a, b, source) = match kind {
+                Kind::Wall(g, w) => {
+                    let (wall, foot) = self.wall_feet(self.positions[g])[w];
                     (End::Vertex(g), End::Wall(wall, foot), None)
+                }
+                Kind::WallPoint(g, i) => {
+                    let (wall, q) = wall_points[i];
+                    (End::Vertex(g), End::Wall(wall, q), None)
                 }
                 Kind::Pair(g, h) => (End::Vertex(g), End::Vertex(h), Some(g)),
             };
@@ -459,11 +461,16 @@ impl<'a> FreeSpace<'a> {
                 wall_points.push((wall, q));
                 for &g in needy_ids.iter().filter(|&&g| self.needs_link(g)) {
                     let p = self.positions[g];
-                    heap.push(Reverse(Candidate::new(
+                    heap.push(Reverse(Queued::new(
                         nalgebra::distance(&p, &q),
-                        Kind::WallPoint(g, wall, q, i),
+                        Kind::WallPoint(g, i),
                     )));
                 }
+            }
+            if let Kind::Wall(g, w) = kind
+                && self.needs_link(g)
+            {
+                self.push_foot(&mut heap, g, Some(w));
             }
             if let Some(g) = source {
                 if !self.needs_link(g) {
@@ -527,7 +534,7 @@ impl<'a> FreeSpace<'a> {
     /// free).
     fn push_next<'t>(
         &self,
-        heap: &mut BinaryHeap<Reverse<Candidate<Kind>>>,
+        heap: &mut BinaryHeap<Reverse<Queued>>,
         g: usize,
         stream: &mut impl Iterator<Item = &'t GeomWithData<[f64; 2], usize>>,
     ) {
@@ -550,8 +557,31 @@ impl<'a> FreeSpace<'a> {
                 continue;
             }
             let d = nalgebra::distance(&self.positions[g], &self.positions[h]);
-            heap.push(Reverse(Candidate::new(d, Kind::Pair(g, h))));
+            heap.push(Reverse(Queued::new(d, Kind::Pair(g, h))));
             return;
+        }
+    }
+
+    /// Pushes the wall foot of `g` that follows wall `after` (the first if `None`) in
+    /// the queue's order (by length, then by wall).
+    ///
+    /// A vertex's feet go into the queue one at a time, the next once the last has
+    /// been popped, which pops them in the order that the four pushed at once would
+    /// pop (a merge of sorted sequences); a vertex that no longer needs a link pushes no
+    /// more, since its feet could not be accepted.
+    fn push_foot(&self, heap: &mut BinaryHeap<Reverse<Queued>>, g: usize, after: Option<usize>) {
+        let p = self.positions[g];
+        let feet = self
+            .wall_feet(p)
+            .map(|(_, foot)| nalgebra::distance(&p, &foot));
+        let mut order = [0, 1, 2, 3];
+        order.sort_by(|&i, &j| feet[i].total_cmp(&feet[j]).then(i.cmp(&j)));
+        let next = match after {
+            None => Some(0),
+            Some(w) => order.iter().position(|&i| i == w).map(|k| k + 1),
+        };
+        if let Some(&w) = next.and_then(|k| order.get(k)) {
+            heap.push(Reverse(Queued::new(feet[w], Kind::Wall(g, w))));
         }
     }
 
@@ -608,54 +638,4 @@ struct Pass {
     /// Also link vertices to the wall points of the subdivision
     /// ([`FreeSpace::wall_points`]).
     wall_points: bool,
-}
-
-#[derive(Clone, Copy, Debug)]
-enum Kind {
-    /// Vertex to vertex; the first is the one whose stream produced it.
-    Pair(usize, usize),
-    /// Vertex to the foot of its perpendicular on a wall.
-    Wall(usize, Wall, Point),
-    /// Vertex to a wall point of the subdivision (the last field: its index in the
-    /// pass's list of them, for the order of ties).
-    WallPoint(usize, Wall, Point, usize),
-}
-
-/// A candidate link in the global queue, ordered by length, then by a deterministic
-/// key; `K` says what it joins (here [`Kind`]; [`super::general`] has its own).
-#[derive(Clone, Copy, Debug)]
-pub(super) struct Candidate<K> {
-    pub(super) length: f64,
-    pub(super) key: (u8, usize, usize),
-    pub(super) kind: K,
-}
-
-impl Candidate<Kind> {
-    fn new(length: f64, kind: Kind) -> Self {
-        let key = match kind {
-            Kind::Pair(g, h) => (0, g.min(h), g.max(h)),
-            Kind::Wall(g, wall, _) => (1, g, wall as usize),
-            Kind::WallPoint(g, _, _, i) => (2, g, i),
-        };
-        Candidate { length, key, kind }
-    }
-}
-
-impl<K> PartialEq for Candidate<K> {
-    fn eq(&self, other: &Self) -> bool {
-        self.cmp(other) == Ordering::Equal
-    }
-}
-impl<K> Eq for Candidate<K> {}
-impl<K> PartialOrd for Candidate<K> {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
-}
-impl<K> Ord for Candidate<K> {
-    fn cmp(&self, other: &Self) -> Ordering {
-        self.length
-            .total_cmp(&other.length)
-            .then(self.key.cmp(&other.key))
-    }
 }

@@ -108,7 +108,7 @@ enum Kind {
 }
 
 /// A candidate in the global queue (ordered as [`super::build`]'s).
-type Candidate = super::build::Candidate<Kind>;
+type Candidate = super::queue::Candidate<Kind>;
 
 /// The free space while links are added.
 struct Space {

@@ -42,6 +42,7 @@ mod cone;
 mod fan;
 pub mod general;
 mod index;
+mod queue;
 
 pub use self::general::maklink_space;
 use crate::decomposition::CellsError;
