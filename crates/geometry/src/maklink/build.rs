@@ -6,6 +6,7 @@ use std::collections::{BinaryHeap, HashMap, HashSet};
 use rstar::RTree;
 use rstar::primitives::GeomWithData;
 
+use super::cone::Streams;
 use super::fan::Fan;
 use super::index::SegmentIndex;
 use super::queue::{Kind, Queued};
@@ -401,7 +402,7 @@ impl<'a> FreeSpace<'a> {
                 .map(|(g, p)| GeomWithData::new([p.x, p.y], g))
                 .collect(),
         );
-        let mut streams: Vec<_> = (0..n).map(|_| None).collect();
+        let mut streams = Streams::new(&tree, n);
         let mut heap = BinaryHeap::new();
         let mut needy = 0usize;
         let mut needy_ids = Vec::new();
@@ -412,7 +413,7 @@ impl<'a> FreeSpace<'a> {
         };
         let mut wall_point_keys: HashSet<_> =
             wall_points.iter().map(|&(_, p)| point_key(p)).collect();
-        for (g, slot) in streams.iter_mut().enumerate() {
+        for g in 0..n {
             if !self.needs_link(g) {
                 continue;
             }
@@ -426,11 +427,8 @@ impl<'a> FreeSpace<'a> {
                 )));
             }
             self.push_foot(&mut heap, g, None);
-            let rays = self.fans[g].rays();
-            let free = (rays[0], rays[rays.len() - 1]);
-            let mut stream = super::cone::ConeStream::new(&tree, p, free);
-            self.push_next(&mut heap, g, &mut stream);
-            *slot = Some(stream);
+            streams.open(g, p, self.free_rays(g));
+            self.push_next(&mut heap, g, &mut streams);
         }
         while needy > 0 {
             let Some(Reverse(cand)) = heap.pop() else {
@@ -473,10 +471,10 @@ impl<'a> FreeSpace<'a> {
                 self.push_foot(&mut heap, g, Some(w));
             }
             if let Some(g) = source {
-                if !self.needs_link(g) {
-                    streams[g] = None;
-                } else if let Some(stream) = streams[g].as_mut() {
-                    self.push_next(&mut heap, g, stream);
+                if self.needs_link(g) {
+                    self.push_next(&mut heap, g, &mut streams);
+                } else {
+                    streams.close(g);
                 }
             }
         }
@@ -532,17 +530,12 @@ impl<'a> FreeSpace<'a> {
     /// end, still needing a link, streams the same pair with the same key. Pairs that
     /// leave the other end through its obstacle are skipped too (they never become
     /// free).
-    fn push_next<'t>(
-        &self,
-        heap: &mut BinaryHeap<Reverse<Queued>>,
-        g: usize,
-        stream: &mut impl Iterator<Item = &'t GeomWithData<[f64; 2], usize>>,
-    ) {
+    fn push_next(&self, heap: &mut BinaryHeap<Reverse<Queued>>, g: usize, streams: &mut Streams) {
         let (prev, next) = (self.prev(g), self.next(g));
         let v = self.positions[g];
         let fan = &self.fans[g];
-        for item in stream {
-            let h = item.data;
+        let free = self.free_rays(g);
+        while let Some(h) = streams.next(g, v, free) {
             if h == g || h == prev || h == next {
                 continue;
             }
@@ -560,6 +553,13 @@ impl<'a> FreeSpace<'a> {
             heap.push(Reverse(Queued::new(d, Kind::Pair(g, h))));
             return;
         }
+    }
+
+    /// The first and last rays of `g`'s fan (its polygon neighbours: they bound the
+    /// union of its free sectors, which links never change).
+    fn free_rays(&self, g: usize) -> (Point, Point) {
+        let rays = self.fans[g].rays();
+        (rays[0], rays[rays.len() - 1])
     }
 
     /// Pushes the wall foot of `g` that follows wall `after` (the first if `None`) in

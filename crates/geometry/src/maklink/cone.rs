@@ -8,7 +8,7 @@
 //! circle) streams through all n of them, none of which it sees: O(n²) in all.
 
 use std::cmp::{Ordering, Reverse};
-use std::collections::BinaryHeap;
+use std::collections::{BinaryHeap, HashMap};
 
 use rstar::primitives::GeomWithData;
 use rstar::{AABB, ParentNode, RTree, RTreeNode};
@@ -70,15 +70,22 @@ impl<'t> ConeStream<'t> {
     /// the point's free angle (counter-clockwise): where that angle is above 180° (and
     /// short of a full turn), the wedge from the last to the first is skipped.
     pub(super) fn new(tree: &'t RTree<Vertex>, at: Point, free: (Point, Point)) -> Self {
+        Self::with_heap(tree, at, free, BinaryHeap::new())
+    }
+
+    /// [`ConeStream::new`] on an empty heap to reuse (its allocation).
+    fn with_heap(
+        tree: &'t RTree<Vertex>,
+        at: Point,
+        free: (Point, Point),
+        mut heap: BinaryHeap<Reverse<Entry<'t>>>,
+    ) -> Self {
+        heap.clear();
         let (first, last) = free;
         // A reflex angle short of a full turn leaves a convex wedge behind; a full turn
         // (both rays one way) leaves none.
         let behind = (orient(at, first, last) == Orientation::Right).then_some((last, first));
-        let mut stream = ConeStream {
-            at,
-            behind,
-            heap: BinaryHeap::new(),
-        };
+        let mut stream = ConeStream { at, behind, heap };
         stream.push_children(tree.root());
         stream
     }
@@ -153,6 +160,87 @@ impl<'t> Iterator for ConeStream<'t> {
             }
         }
         None
+    }
+}
+
+/// How many vertices of a stream [`Streams`] keeps ready: most streams end (their
+/// vertex gets its link) within the first few.
+const BATCH: usize = 8;
+
+/// The streams of many vertices of one tree, kept cheaply: a vertex's first [`BATCH`]
+/// vertices are found at once with a heap shared by all (so a stream costs no
+/// allocation of its own), and only a stream read past them is opened again as a
+/// [`ConeStream`] (skipping what was read). A stream's sequence depends on nothing but
+/// the tree's vertices, the point and the wedge skipped (every vertex not strictly
+/// behind, by squared distance, then by id), so this gives what one [`ConeStream`] per
+/// vertex would.
+pub(super) struct Streams<'t> {
+    tree: &'t RTree<Vertex>,
+    /// [`BATCH`] slots per vertex: the ids of its stream's first vertices.
+    batches: Vec<usize>,
+    /// Per vertex: how many of its batch were read, and how many it holds (fewer than
+    /// [`BATCH`]: the stream ends there).
+    read: Vec<u8>,
+    held: Vec<u8>,
+    /// The streams read past their batch.
+    reopened: HashMap<usize, ConeStream<'t>>,
+    scratch: BinaryHeap<Reverse<Entry<'t>>>,
+}
+
+impl<'t> Streams<'t> {
+    /// Room for the streams of `n` vertices (ids `0..n`), none open.
+    pub(super) fn new(tree: &'t RTree<Vertex>, n: usize) -> Self {
+        Streams {
+            tree,
+            batches: vec![0; n * BATCH],
+            read: vec![0; n],
+            held: vec![0; n],
+            reopened: HashMap::new(),
+            scratch: BinaryHeap::new(),
+        }
+    }
+
+    /// Opens the stream of vertex `g` at `at` with free rays `free`, as
+    /// [`ConeStream::new`].
+    pub(super) fn open(&mut self, g: usize, at: Point, free: (Point, Point)) {
+        let heap = std::mem::take(&mut self.scratch);
+        let mut stream = ConeStream::with_heap(self.tree, at, free, heap);
+        let slots = &mut self.batches[g * BATCH..(g + 1) * BATCH];
+        let mut held = 0;
+        for (slot, v) in slots.iter_mut().zip(stream.by_ref()) {
+            *slot = v.data;
+            held += 1;
+        }
+        self.read[g] = 0;
+        self.held[g] = held;
+        self.scratch = stream.heap;
+    }
+
+    /// The next vertex of `g`'s stream (opened with the same `at` and `free`), or
+    /// `None` at its end or once closed.
+    pub(super) fn next(&mut self, g: usize, at: Point, free: (Point, Point)) -> Option<usize> {
+        let read = usize::from(self.read[g]);
+        if read < usize::from(self.held[g]) {
+            self.read[g] += 1;
+            return Some(self.batches[g * BATCH + read]);
+        }
+        if read < BATCH {
+            return None;
+        }
+        let tree = self.tree;
+        let stream = self.reopened.entry(g).or_insert_with(|| {
+            let mut stream = ConeStream::new(tree, at, free);
+            stream.by_ref().take(BATCH).for_each(drop);
+            stream
+        });
+        stream.next().map(|v| v.data)
+    }
+
+    /// Ends `g`'s stream: it gives nothing more.
+    pub(super) fn close(&mut self, g: usize) {
+        self.read[g] = 0;
+        self.held[g] = 0;
+        self.reopened.remove(&g);
     }
 }
 
@@ -264,5 +352,58 @@ mod tests {
             pruned += usize::from(want);
         }
         assert!(pruned > 1000, "{pruned}");
+    }
+
+    /// Many streams read in turns, some past their batch, some closed early, give
+    /// what one `ConeStream` each gives.
+    #[test]
+    fn streams_match_one_cone_stream_each() {
+        let points: Vec<Point> = (0..300)
+            .map(|i| Point::new(f64::from(i % 19) * 1.5, f64::from(i % 23) - 3.0))
+            .collect();
+        let t = tree(&points);
+        let free = |g: usize| {
+            let p = points[g];
+            // A reflex angle with its wedge behind pointing a different way per vertex.
+            let a = f64::from(g as u32) * 0.7;
+            let (c, s) = (a.cos(), a.sin());
+            (
+                Point::new(p.x + c - s, p.y + s + c),
+                Point::new(p.x + c + s, p.y + s - c),
+            )
+        };
+        let owners: Vec<usize> = (0..points.len()).step_by(7).collect();
+        let mut streams = Streams::new(&t, points.len());
+        let mut want: Vec<Vec<usize>> = Vec::new();
+        for &g in &owners {
+            streams.open(g, points[g], free(g));
+            want.push(
+                ConeStream::new(&t, points[g], free(g))
+                    .map(|v| v.data)
+                    .collect(),
+            );
+        }
+        let mut got: Vec<Vec<usize>> = vec![Vec::new(); owners.len()];
+        for round in 0..3 * BATCH {
+            for (k, &g) in owners.iter().enumerate() {
+                // Stream k reads k % 4 + 1 vertices a round; every fifth closes early.
+                for _ in 0..k % 4 + 1 {
+                    if k % 5 == 4 && round == BATCH / 2 {
+                        streams.close(g);
+                    }
+                    if let Some(h) = streams.next(g, points[g], free(g)) {
+                        got[k].push(h);
+                    }
+                }
+            }
+        }
+        for (k, (got, want)) in got.iter().zip(&want).enumerate() {
+            if k % 5 == 4 {
+                assert!(got.len() < want.len() && want.starts_with(got), "{k}");
+            } else {
+                assert!(got.len() > BATCH, "{k}: {}", got.len());
+                assert!(want.starts_with(got), "{k}: {got:?} {want:?}");
+            }
+        }
     }
 }

@@ -47,6 +47,7 @@ use rstar::{AABB, RTree};
 
 use super::build::{MIN_SINE, distance_to_segment, shares_end_only};
 use super::cells::Subdivision;
+use super::cone::Streams;
 use super::fan::Fan;
 use super::index::SegmentIndex;
 use super::{Decomposition, Link, LinkKind, MaklinkError};
@@ -524,17 +525,18 @@ impl Space {
     /// Pushes the next pair candidate of corner `g`'s nearest-first stream (only
     /// directions inside a reflex sector of `g`, towards positions whose corners see
     /// `g` from their free side; see [`super::build`]).
-    fn push_next<'t>(
+    fn push_next(
         &self,
         heap: &mut BinaryHeap<Reverse<Candidate>>,
         g: usize,
-        stream: &mut impl Iterator<Item = &'t GeomWithData<[f64; 2], usize>>,
+        streams: &mut Streams,
     ) {
         let here = self.corner_pos[g];
         let v = self.positions[here];
         let fan = &self.fans[g];
-        for item in stream {
-            let q = item.data;
+        let rays = fan.rays();
+        let free = (rays[0], rays[rays.len() - 1]);
+        while let Some(q) = streams.next(g, v, free) {
             if q == here || self.neighbours[g].contains(&q) {
                 continue;
             }
@@ -568,7 +570,7 @@ impl Space {
                 .map(|q| GeomWithData::new([self.positions[q].x, self.positions[q].y], q))
                 .collect(),
         );
-        let mut streams: Vec<_> = (0..n).map(|_| None).collect();
+        let mut streams = Streams::new(&tree, n);
         let mut heap = BinaryHeap::new();
         let mut needy = 0usize;
         let mut needy_ids = Vec::new();
@@ -581,7 +583,7 @@ impl Space {
             .iter()
             .map(|&e| point_key(self.point(e)))
             .collect();
-        for (g, slot) in streams.iter_mut().enumerate() {
+        for g in 0..n {
             if !self.needs_link(g) {
                 continue;
             }
@@ -603,10 +605,8 @@ impl Space {
                 }));
             }
             let rays = self.fans[g].rays();
-            let free = (rays[0], rays[rays.len() - 1]);
-            let mut stream = super::cone::ConeStream::new(&tree, p, free);
-            self.push_next(&mut heap, g, &mut stream);
-            *slot = Some(stream);
+            streams.open(g, p, (rays[0], rays[rays.len() - 1]));
+            self.push_next(&mut heap, g, &mut streams);
         }
         while needy > 0 {
             let Some(Reverse(cand)) = heap.pop() else {
@@ -649,10 +649,10 @@ impl Space {
                 }
             }
             if let Some(g) = source {
-                if !self.needs_link(g) {
-                    streams[g] = None;
-                } else if let Some(stream) = streams[g].as_mut() {
-                    self.push_next(&mut heap, g, stream);
+                if self.needs_link(g) {
+                    self.push_next(&mut heap, g, &mut streams);
+                } else {
+                    streams.close(g);
                 }
             }
         }
