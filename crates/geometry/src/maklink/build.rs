@@ -413,7 +413,10 @@ impl<'a> FreeSpace<'a> {
         };
         let mut wall_point_keys: HashSet<_> =
             wall_points.iter().map(|&(_, p)| point_key(p)).collect();
-        for g in 0..n {
+        // The streams open in the tree's order, so that one opening finds the nodes
+        // the last one walked still in cache. The order of pushes changes no pop: no
+        // two candidates are equal in the queue's order.
+        for g in tree.iter().map(|v| v.data) {
             if !self.needs_link(g) {
                 continue;
             }
@@ -430,6 +433,7 @@ impl<'a> FreeSpace<'a> {
             streams.open(g, p, self.free_rays(g));
             self.push_next(&mut heap, g, &mut streams);
         }
+        needy_ids.sort_unstable();
         while needy > 0 {
             let Some(Reverse(cand)) = heap.pop() else {
                 break;
