@@ -1,13 +1,15 @@
 //! The greedy MAKLINK construction: pinned links first, then candidates shortest first.
 
-use std::cmp::{Ordering, Reverse};
+use std::cmp::Reverse;
 use std::collections::{BinaryHeap, HashMap, HashSet};
 
 use rstar::RTree;
 use rstar::primitives::GeomWithData;
 
+use super::cone::Streams;
 use super::fan::Fan;
 use super::index::SegmentIndex;
+use super::queue::{Kind, Queued};
 use super::{Link, LinkEnd, LinkKind, PinnedLinkError, PinnedLinkProblem, Wall};
 use crate::predicates::{Orientation, SegmentContact, orient, segment_contact};
 use crate::{Bounds, PinnedLink, Point, Polygon, point_key};
@@ -400,7 +402,7 @@ impl<'a> FreeSpace<'a> {
                 .map(|(g, p)| GeomWithData::new([p.x, p.y], g))
                 .collect(),
         );
-        let mut streams: Vec<_> = (0..n).map(|_| None).collect();
+        let mut streams = Streams::new(&tree, n);
         let mut heap = BinaryHeap::new();
         let mut needy = 0usize;
         let mut needy_ids = Vec::new();
@@ -411,38 +413,40 @@ impl<'a> FreeSpace<'a> {
         };
         let mut wall_point_keys: HashSet<_> =
             wall_points.iter().map(|&(_, p)| point_key(p)).collect();
-        for (g, slot) in streams.iter_mut().enumerate() {
+        // The streams open in the tree's order, so that one opening finds the nodes
+        // the last one walked still in cache. The order of pushes changes no pop: no
+        // two candidates are equal in the queue's order.
+        for g in tree.iter().map(|v| v.data) {
             if !self.needs_link(g) {
                 continue;
             }
             needy += 1;
             needy_ids.push(g);
             let p = self.positions[g];
-            for (i, &(wall, q)) in wall_points.iter().enumerate() {
-                heap.push(Reverse(Candidate::new(
+            for (i, &(_, q)) in wall_points.iter().enumerate() {
+                heap.push(Reverse(Queued::new(
                     nalgebra::distance(&p, &q),
-                    Kind::WallPoint(g, wall, q, i),
+                    Kind::WallPoint(g, i),
                 )));
             }
-            for (wall, foot) in self.wall_feet(p) {
-                heap.push(Reverse(Candidate::new(
-                    nalgebra::distance(&p, &foot),
-                    Kind::Wall(g, wall, foot),
-                )));
-            }
-            let rays = self.fans[g].rays();
-            let free = (rays[0], rays[rays.len() - 1]);
-            let mut stream = super::cone::ConeStream::new(&tree, p, free);
-            self.push_next(&mut heap, g, &mut stream);
-            *slot = Some(stream);
+            self.push_foot(&mut heap, g, None);
+            streams.open(g, p, self.free_rays(g));
+            self.push_next(&mut heap, g, &mut streams);
         }
+        needy_ids.sort_unstable();
         while needy > 0 {
             let Some(Reverse(cand)) = heap.pop() else {
                 break;
             };
-            let (a, b, source) = match cand.kind {
-                Kind::Wall(g, wall, foot) | Kind::WallPoint(g, wall, foot, _) => {
+            let kind = cand.kind();
+            let (a, b, source) = match kind {
+                Kind::Wall(g, w) => {
+                    let (wall, foot) = self.wall_feet(self.positions[g])[w];
                     (End::Vertex(g), End::Wall(wall, foot), None)
+                }
+                Kind::WallPoint(g, i) => {
+                    let (wall, q) = wall_points[i];
+                    (End::Vertex(g), End::Wall(wall, q), None)
                 }
                 Kind::Pair(g, h) => (End::Vertex(g), End::Vertex(h), Some(g)),
             };
@@ -459,17 +463,22 @@ impl<'a> FreeSpace<'a> {
                 wall_points.push((wall, q));
                 for &g in needy_ids.iter().filter(|&&g| self.needs_link(g)) {
                     let p = self.positions[g];
-                    heap.push(Reverse(Candidate::new(
+                    heap.push(Reverse(Queued::new(
                         nalgebra::distance(&p, &q),
-                        Kind::WallPoint(g, wall, q, i),
+                        Kind::WallPoint(g, i),
                     )));
                 }
             }
+            if let Kind::Wall(g, w) = kind
+                && self.needs_link(g)
+            {
+                self.push_foot(&mut heap, g, Some(w));
+            }
             if let Some(g) = source {
-                if !self.needs_link(g) {
-                    streams[g] = None;
-                } else if let Some(stream) = streams[g].as_mut() {
-                    self.push_next(&mut heap, g, stream);
+                if self.needs_link(g) {
+                    self.push_next(&mut heap, g, &mut streams);
+                } else {
+                    streams.close(g);
                 }
             }
         }
@@ -525,17 +534,12 @@ impl<'a> FreeSpace<'a> {
     /// end, still needing a link, streams the same pair with the same key. Pairs that
     /// leave the other end through its obstacle are skipped too (they never become
     /// free).
-    fn push_next<'t>(
-        &self,
-        heap: &mut BinaryHeap<Reverse<Candidate<Kind>>>,
-        g: usize,
-        stream: &mut impl Iterator<Item = &'t GeomWithData<[f64; 2], usize>>,
-    ) {
+    fn push_next(&self, heap: &mut BinaryHeap<Reverse<Queued>>, g: usize, streams: &mut Streams) {
         let (prev, next) = (self.prev(g), self.next(g));
         let v = self.positions[g];
         let fan = &self.fans[g];
-        for item in stream {
-            let h = item.data;
+        let free = self.free_rays(g);
+        while let Some(h) = streams.next(g, v, free) {
             if h == g || h == prev || h == next {
                 continue;
             }
@@ -550,8 +554,38 @@ impl<'a> FreeSpace<'a> {
                 continue;
             }
             let d = nalgebra::distance(&self.positions[g], &self.positions[h]);
-            heap.push(Reverse(Candidate::new(d, Kind::Pair(g, h))));
+            heap.push(Reverse(Queued::new(d, Kind::Pair(g, h))));
             return;
+        }
+    }
+
+    /// The first and last rays of `g`'s fan (its polygon neighbours: they bound the
+    /// union of its free sectors, which links never change).
+    fn free_rays(&self, g: usize) -> (Point, Point) {
+        let rays = self.fans[g].rays();
+        (rays[0], rays[rays.len() - 1])
+    }
+
+    /// Pushes the wall foot of `g` that follows wall `after` (the first if `None`) in
+    /// the queue's order (by length, then by wall).
+    ///
+    /// A vertex's feet go into the queue one at a time, the next once the last has
+    /// been popped, which pops them in the order that the four pushed at once would
+    /// pop (a merge of sorted sequences); a vertex that no longer needs a link pushes no
+    /// more, since its feet could not be accepted.
+    fn push_foot(&self, heap: &mut BinaryHeap<Reverse<Queued>>, g: usize, after: Option<usize>) {
+        let p = self.positions[g];
+        let feet = self
+            .wall_feet(p)
+            .map(|(_, foot)| nalgebra::distance(&p, &foot));
+        let mut order = [0, 1, 2, 3];
+        order.sort_by(|&i, &j| feet[i].total_cmp(&feet[j]).then(i.cmp(&j)));
+        let next = match after {
+            None => Some(0),
+            Some(w) => order.iter().position(|&i| i == w).map(|k| k + 1),
+        };
+        if let Some(&w) = next.and_then(|k| order.get(k)) {
+            heap.push(Reverse(Queued::new(feet[w], Kind::Wall(g, w))));
         }
     }
 
@@ -608,54 +642,4 @@ struct Pass {
     /// Also link vertices to the wall points of the subdivision
     /// ([`FreeSpace::wall_points`]).
     wall_points: bool,
-}
-
-#[derive(Clone, Copy, Debug)]
-enum Kind {
-    /// Vertex to vertex; the first is the one whose stream produced it.
-    Pair(usize, usize),
-    /// Vertex to the foot of its perpendicular on a wall.
-    Wall(usize, Wall, Point),
-    /// Vertex to a wall point of the subdivision (the last field: its index in the
-    /// pass's list of them, for the order of ties).
-    WallPoint(usize, Wall, Point, usize),
-}
-
-/// A candidate link in the global queue, ordered by length, then by a deterministic
-/// key; `K` says what it joins (here [`Kind`]; [`super::general`] has its own).
-#[derive(Clone, Copy, Debug)]
-pub(super) struct Candidate<K> {
-    pub(super) length: f64,
-    pub(super) key: (u8, usize, usize),
-    pub(super) kind: K,
-}
-
-impl Candidate<Kind> {
-    fn new(length: f64, kind: Kind) -> Self {
-        let key = match kind {
-            Kind::Pair(g, h) => (0, g.min(h), g.max(h)),
-            Kind::Wall(g, wall, _) => (1, g, wall as usize),
-            Kind::WallPoint(g, _, _, i) => (2, g, i),
-        };
-        Candidate { length, key, kind }
-    }
-}
-
-impl<K> PartialEq for Candidate<K> {
-    fn eq(&self, other: &Self) -> bool {
-        self.cmp(other) == Ordering::Equal
-    }
-}
-impl<K> Eq for Candidate<K> {}
-impl<K> PartialOrd for Candidate<K> {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
-}
-impl<K> Ord for Candidate<K> {
-    fn cmp(&self, other: &Self) -> Ordering {
-        self.length
-            .total_cmp(&other.length)
-            .then(self.key.cmp(&other.key))
-    }
 }
