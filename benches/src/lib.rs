@@ -4,6 +4,8 @@
 //! Panics on failure: these are benchmark fixtures, built from inputs known to be valid.
 #![allow(clippy::expect_used)]
 
+pub mod meshes;
+
 use rcpso_geometry::generate::{GenerateOptions, generate};
 use rcpso_geometry::map::MapOptions;
 use rcpso_geometry::{Map, Point, Polygon, maklink};
