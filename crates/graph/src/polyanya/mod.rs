@@ -30,7 +30,7 @@ use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
 use rcpso_geometry::Point;
-use rcpso_geometry::predicates::{Orientation, orient};
+use rcpso_geometry::predicates::Orientation;
 
 use crate::error::PlanError;
 use crate::mesh::Mesh;
@@ -87,8 +87,36 @@ enum Kind {
 }
 
 /// An open-list entry: smallest `f` first, then the goal, a bend, a node, then the
-/// oldest.
-type Open = Least<(Kind, u32)>;
+/// oldest; packed into one integer whose largest value is that first (`BinaryHeap` is a
+/// max-heap), so that a comparison is one integer comparison.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+struct Open(u128);
+
+impl Open {
+    /// The entry for `key` at `f` (the order of [`f64::total_cmp`], then of the key).
+    fn new(f: f64, (kind, index): (Kind, u32)) -> Self {
+        let bits = f.to_bits();
+        // Monotone in `total_cmp`: negative values flipped, positive ones above them.
+        let order = if bits >> 63 == 1 {
+            !bits
+        } else {
+            bits | 1 << 63
+        };
+        let key = (kind as u64) << 32 | u64::from(index);
+        Open(!(u128::from(order) << 64 | u128::from(key)))
+    }
+
+    /// The entry's key.
+    fn key(self) -> (Kind, u32) {
+        let key = !self.0 as u64;
+        let kind = match key >> 32 {
+            0 => Kind::Goal,
+            1 => Kind::Bend,
+            _ => Kind::Node,
+        };
+        (kind, key as u32)
+    }
+}
 
 /// An entry of a max-heap open list ordered so that the smallest `f` pops first, of
 /// equal `f` the smallest key.
@@ -312,10 +340,7 @@ fn run(
     }
     let mut stack = std::mem::take(&mut s.stack);
     let found = loop {
-        let Some(Least {
-            key: (kind, index), ..
-        }) = s.open.pop()
-        else {
+        let Some((kind, index)) = s.open.pop().map(Open::key) else {
             break Err(PlanError::Unreachable.into());
         };
         stack.clear();
@@ -392,10 +417,8 @@ fn expand_all(
 
 fn push(s: &mut Scratch, f: f64, node: Node) {
     s.nodes.push(node);
-    s.open.push(Open {
-        f,
-        key: (Kind::Node, to_u32(s.nodes.len() - 1)),
-    });
+    s.open
+        .push(Open::new(f, (Kind::Node, to_u32(s.nodes.len() - 1))));
 }
 
 /// Expands node `at`: the goal if in view (onto the open list), new roots at the bend
@@ -412,10 +435,8 @@ fn expand(cells: &Cells, s: &mut Scratch, at: u32, goal: Point) {
         Some(cone) => in_cone(q, cone, x),
     };
     if s.goal_cell[cell] && (n.cone.is_none() || visible(goal)) {
-        s.open.push(Open {
-            f: root.g + dist(q, goal),
-            key: (Kind::Goal, at),
-        });
+        s.open
+            .push(Open::new(root.g + dist(q, goal), (Kind::Goal, at)));
     }
     if let (Some(cone), false) = (n.cone, n.wedge)
         && n.entry != NONE
@@ -551,7 +572,11 @@ fn expand_cone(
     // then in the cone, then left of the left bound (the cell spans less than 180
     // degrees from q): find the run in the cone by bisection, and visit only it and the
     // edges that reach it, in that order.
-    let index = |t: usize| (right_end + t) % m;
+    let index = |t: usize| {
+        // right_end < m and t <= m.
+        let i = right_end + t;
+        if i >= m { i - m } else { i }
+    };
     let right_of = |t: usize| turn(q, r, Ray::To(vs[index(t)].at)) == Orientation::Right;
     let left_of = |t: usize| turn(q, l, Ray::To(vs[index(t)].at)) == Orientation::Left;
     // The facing vertices: t in 1..last.
@@ -688,7 +713,7 @@ fn partition(mut lo: usize, mut hi: usize, holds: impl Fn(usize) -> bool) -> usi
 /// there then).
 fn round(cells: &Cells, id: u32, q: Point, x: Point) -> Option<(Ray, Ray)> {
     let (a, b) = cells.neighbours(id as usize);
-    match (orient(q, x, a), orient(q, x, b)) {
+    match (orient_filtered(q, x, a), orient_filtered(q, x, b)) {
         (Orientation::Right, Orientation::Left) | (Orientation::Left, Orientation::Right) => None,
         (Orientation::Right, _) | (Orientation::Collinear, Orientation::Right) => {
             Some((Ray::To(a), Ray::Away(q)))
@@ -713,10 +738,10 @@ fn bend(s: &mut Scratch, at: u32, id: u32, x: Point, turn: (Ray, Ray), g: f64, g
         parent: at,
         turn,
     });
-    s.open.push(Open {
-        f: g + dist(x, goal),
-        key: (Kind::Bend, to_u32(s.roots.len() - 1)),
-    });
+    s.open.push(Open::new(
+        g + dist(x, goal),
+        (Kind::Bend, to_u32(s.roots.len() - 1)),
+    ));
 }
 
 /// The nodes of root `r` at a bend: the view on past the corner round the obstacle
@@ -734,7 +759,13 @@ fn views(cells: &Cells, s: &mut Scratch, r: u32) {
             continue;
         }
         let (cone, wedge) = if view.flat {
-            (root.turn, true)
+            // A straight angle: the cell is the closed half-plane left of the corner's
+            // next vertex, and the turn (under 180 degrees) meets it in a plain cone, cut
+            // where it leaves; a degenerate cut keeps the tangent wedge.
+            match half_plane(root.at, root.turn, view.right, view.left) {
+                Some(cone) => (cone, false),
+                None => (root.turn, true),
+            }
         } else {
             match clip(root.at, Some(root.turn), true, view.right, view.left) {
                 Some(cone) => (cone, false),
@@ -751,6 +782,21 @@ fn views(cells: &Cells, s: &mut Scratch, r: u32) {
             entry: if wedge { NONE } else { view.vertex | AT_VERTEX },
         });
     }
+}
+
+/// The part of cone `(r, l)` from `x` (under 180 degrees) in the closed half-plane left of
+/// the ray from `x` to `w`, whose boundary runs on through `x` to `u` (a straight angle
+/// of a cell at `x`): each bound outside it replaced by the half-plane's boundary ray it
+/// crosses; `None` when that part is empty or a single ray. Exact.
+fn half_plane(x: Point, (r, l): (Ray, Ray), w: Point, u: Point) -> Option<(Ray, Ray)> {
+    let inside = |ray: Ray| turn(x, Ray::To(w), ray) != Orientation::Right;
+    let (r_in, l_in) = (inside(r), inside(l));
+    if !r_in && !l_in {
+        return None;
+    }
+    let r = if r_in { r } else { Ray::To(w) };
+    let l = if l_in { l } else { Ray::To(u) };
+    (turn(x, r, l) == Orientation::Left).then_some((r, l))
 }
 
 /// The distance as the path's length adds it up (so ties break as there).
