@@ -535,7 +535,13 @@ fn expand_cone(
     } else {
         (entry, (entry + 1) % m)
     };
-    let of = |v: &cells::Vertex| (turn(q, r, Ray::To(v.at)), turn(q, l, Ray::To(v.at)));
+    // A facing vertex right of the right bound is right of the left one too (the cone
+    // spans less than 180 degrees and the cell lies before q in it): as the bisection's
+    // `place` below, one test.
+    let of = |v: &cells::Vertex| match turn(q, r, Ray::To(v.at)) {
+        Orientation::Right => (Orientation::Right, Orientation::Right),
+        pr => (pr, turn(q, l, Ray::To(v.at))),
+    };
     let here = Here {
         cells,
         at,
@@ -763,8 +769,9 @@ fn views(cells: &Cells, s: &mut Scratch, r: u32) {
             // next vertex, and the turn (under 180 degrees) meets it in a plain cone, cut
             // where it leaves; a degenerate cut keeps the tangent wedge.
             match half_plane(root.at, root.turn, view.right, view.left) {
-                Some(cone) => (cone, false),
-                None => (root.turn, true),
+                Cut::Cone(cone) => (cone, false),
+                Cut::Wedge => (root.turn, true),
+                Cut::Empty => continue,
             }
         } else {
             match clip(root.at, Some(root.turn), true, view.right, view.left) {
@@ -784,19 +791,39 @@ fn views(cells: &Cells, s: &mut Scratch, r: u32) {
     }
 }
 
-/// The part of cone `(r, l)` from `x` (under 180 degrees) in the closed half-plane left of
+/// What [`half_plane`] leaves of a cone.
+enum Cut {
+    /// A cone.
+    Cone((Ray, Ray)),
+    /// A single ray, or a cone that is not under 180 degrees: the tangent wedge is kept
+    /// (corners along the ray are in view).
+    Wedge,
+    /// Nothing: the cone lies in the open half-plane on the other side, so no vertex of
+    /// the cell but `x` is in it.
+    Empty,
+}
+
+/// The part of cone `(r, l)` from `x` in the closed half-plane left of
 /// the ray from `x` to `w`, whose boundary runs on through `x` to `u` (a straight angle
 /// of a cell at `x`): each bound outside it replaced by the half-plane's boundary ray it
-/// crosses; `None` when that part is empty or a single ray. Exact.
-fn half_plane(x: Point, (r, l): (Ray, Ray), w: Point, u: Point) -> Option<(Ray, Ray)> {
+/// crosses, when the cone spans under 180 degrees. Exact.
+fn half_plane(x: Point, (r, l): (Ray, Ray), w: Point, u: Point) -> Cut {
+    if turn(x, r, l) != Orientation::Left {
+        // No angle, or a straight one: the tangent wedge as it is.
+        return Cut::Wedge;
+    }
     let inside = |ray: Ray| turn(x, Ray::To(w), ray) != Orientation::Right;
     let (r_in, l_in) = (inside(r), inside(l));
     if !r_in && !l_in {
-        return None;
+        return Cut::Empty;
     }
     let r = if r_in { r } else { Ray::To(w) };
     let l = if l_in { l } else { Ray::To(u) };
-    (turn(x, r, l) == Orientation::Left).then_some((r, l))
+    if turn(x, r, l) == Orientation::Left {
+        Cut::Cone((r, l))
+    } else {
+        Cut::Wedge
+    }
 }
 
 /// The distance as the path's length adds it up (so ties break as there).
