@@ -26,8 +26,24 @@ pub(crate) struct Vertex {
     /// coming in across it had them in view already).
     pub shared: bool,
     /// The edge's index in the cell across, if it is that cell's only edge on the link
-    /// and shared (`NONE` otherwise): where a cone coming in across it enters.
-    pub back: u32,
+    /// and shared (`NO_BACK` otherwise, and for a cell across of more than 65,535
+    /// vertices): where a cone coming in across it enters. Sixteen bits, so that a
+    /// vertex is 32 bytes, two to a cache line.
+    back: u16,
+}
+
+/// No [`Vertex::back`].
+const NO_BACK: u16 = u16::MAX;
+
+impl Vertex {
+    /// [`Vertex::back`] as an index, or `NONE`.
+    pub(super) fn back(&self) -> u32 {
+        if self.back == NO_BACK {
+            NONE
+        } else {
+            u32::from(self.back)
+        }
+    }
 }
 
 /// A cell round a corner and its angle there.
@@ -173,7 +189,7 @@ impl Cells {
                     link: acr.map_or(NONE, |a| to_u32(a.link)),
                     dead: false,
                     shared: false,
-                    back: NONE,
+                    back: NO_BACK,
                 });
             }
         }
@@ -199,7 +215,8 @@ impl Cells {
                     if let (Some(o), None) = (on.next(), on.next())
                         && cells.vertices[o].shared
                     {
-                        cells.vertices[k].back = to_u32(o - other.start);
+                        cells.vertices[k].back =
+                            u16::try_from(o - other.start).unwrap_or(NO_BACK);
                     }
                 }
             }

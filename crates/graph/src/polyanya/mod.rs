@@ -489,7 +489,7 @@ fn expand(cells: &Cells, s: &mut Scratch, at: u32, goal: Point) {
                 root: n.root,
                 cone: Some(cone),
                 wedge: false,
-                entry: v.back,
+                entry: v.back(),
             },
         ));
     }
@@ -693,7 +693,7 @@ impl Here<'_> {
                 root: self.node.root,
                 cone: Some(cone),
                 wedge: false,
-                entry: v.back,
+                entry: v.back(),
             },
         ));
     }
