@@ -215,8 +215,7 @@ impl Cells {
                     if let (Some(o), None) = (on.next(), on.next())
                         && cells.vertices[o].shared
                     {
-                        cells.vertices[k].back =
-                            u16::try_from(o - other.start).unwrap_or(NO_BACK);
+                        cells.vertices[k].back = u16::try_from(o - other.start).unwrap_or(NO_BACK);
                     }
                 }
             }

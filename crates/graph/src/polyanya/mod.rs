@@ -635,6 +635,7 @@ impl Here<'_> {
     /// entry (or the root), whether it is the entry's right end, whether `j` is its
     /// left end, whether the edge is one of the root's own (not crossed).
     #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
     fn visit(
         &self,
         s: &mut Scratch,
@@ -648,13 +649,17 @@ impl Here<'_> {
         let (q, (r, l), goal) = (self.root.at, self.cone, self.goal);
         let v = vs[i];
         let id = v.bend;
-        if id != NONE && id != self.root.corner && !entry_end {
+        let (pr, pl) = place_i;
+        // In view first (its places are known), then g.
+        if id != NONE
+            && id != self.root.corner
+            && !entry_end
+            && pr != Orientation::Right
+            && pl != Orientation::Left
+        {
             let x = v.at;
             let g = self.root.g + dist(q, x);
-            let (pr, pl) = place_i;
             if g < s.best[id as usize]
-                && pr != Orientation::Right
-                && pl != Orientation::Left
                 && let Some(turn) = round(self.cells, id, q, x)
             {
                 bend(s, self.at, id, x, turn, g, goal);
