@@ -102,26 +102,12 @@ pub(crate) fn clip(
     let (a, b) = (Ray::To(a), Ray::To(b));
     let (r, l) = match cone {
         None => (a, b),
-        Some((r, l)) if wedge => {
+        Some(cone) if wedge => {
             // Bounds and edge may be far apart: intersect two cones exactly.
             if turn(q, a, b) != Orientation::Left {
                 return None;
             }
-            let nr = if member(q, a, b, r) {
-                r
-            } else if member(q, r, l, a) {
-                a
-            } else {
-                return None;
-            };
-            let nl = if member(q, a, b, l) {
-                l
-            } else if member(q, r, l, b) {
-                b
-            } else {
-                return None;
-            };
-            (nr, nl)
+            return meet(q, cone, (a, b));
         }
         Some((r, l)) => (
             if turn(q, r, a) == Orientation::Right {
@@ -137,6 +123,26 @@ pub(crate) fn clip(
         ),
     };
     (turn(q, r, l) == Orientation::Left).then_some((r, l))
+}
+
+/// The meet of cones `(r, l)` and `(a, b)` from `q`, both under 180 degrees (`a` to `b`
+/// a left turn): its bounds, or `None` when it is empty or a single ray. Exact.
+pub(crate) fn meet(q: Point, (r, l): (Ray, Ray), (a, b): (Ray, Ray)) -> Option<(Ray, Ray)> {
+    let nr = if member(q, a, b, r) {
+        r
+    } else if member(q, r, l, a) {
+        a
+    } else {
+        return None;
+    };
+    let nl = if member(q, a, b, l) {
+        l
+    } else if member(q, r, l, b) {
+        b
+    } else {
+        return None;
+    };
+    (turn(q, nr, nl) == Orientation::Left).then_some((nr, nl))
 }
 
 /// A view cone inside one cell: the cell, the link it came in by, the cone's right and
