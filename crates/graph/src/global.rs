@@ -130,7 +130,10 @@ impl<'d> Navigator<'d> {
     ///
     /// A unit is a cell vertex looked at: each search node of the Polyanya search, and
     /// each view cone of the visibility-graph search it hands over to, counts the
-    /// vertices of the cell it looks into.
+    /// vertices of the cell it looks into. Polyanya counts the whole cell also where it
+    /// looks at fewer of its vertices (a cone in a cell of more than six vertices is
+    /// placed by bisection, O(log m) plus the vertices in view), so the count is an
+    /// upper bound on the vertices looked at.
     #[must_use]
     pub fn with_max_work(mut self, units: u64) -> Self {
         self.max_work = units;

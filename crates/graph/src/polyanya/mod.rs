@@ -166,6 +166,10 @@ pub(crate) struct Found {
 
 /// The shortest path from `start` to `goal`.
 ///
+/// A unit of work is counted per vertex of the cell a node expands, also where the
+/// expansion looks at fewer of them (a plain cone in a cell of more than six vertices is
+/// placed by bisection): the cell's size is an upper bound on what it looks at.
+///
 /// # Errors
 /// [`PlanError::StartNotFree`] / [`PlanError::GoalNotFree`] for a point in no cell;
 /// [`PlanError::Unreachable`]; [`PlanError::SearchBudget`] past [`Limits::budget`]
@@ -173,10 +177,14 @@ pub(crate) struct Found {
 /// [`Limits::hand_over`] nodes.
 ///
 /// # Complexity
-/// Each expansion costs O(size of the cell); the search expands the nodes whose f is
-/// below the optimum, each root (corner) once per improvement of its g, with O(log N)
-/// per open-list operation. Worst case exponential in theory as for Polyanya (a cone
-/// tree per root); in practice it touches the cells near the optimal path only.
+/// Each expansion costs O(log m + k) in a cell of m vertices for a plain cone (one that
+/// came in by the cell's only edge on its link, or a bend's view, straight angles
+/// included), k the vertices in the cone; O(m) for the start's cells, a cone that came
+/// in by a link of several edges, and a tangent wedge that meets a straight angle in a
+/// ray. The search expands the nodes whose f is below the optimum, each root (corner)
+/// once per improvement of its g, with O(log N) per open-list operation. Worst case
+/// exponential in theory as for Polyanya (a cone tree per root); in practice it touches
+/// the cells near the optimal path only.
 pub(crate) fn search(
     mesh: &Mesh<'_>,
     cells: &Cells,
