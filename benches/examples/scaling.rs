@@ -1,0 +1,134 @@
+//! How free space and decomposition grow with the number of vertices: the generator's
+//! maps (seed 7, a quarter concave, the same density at every size, as
+//! [`rcpso_benches::random_map`]) from about 10³ to 10⁵ vertices.
+//!
+//! ```sh
+//! cargo run --release -p rcpso-benches --example scaling
+//! cargo run --release -p rcpso-benches --example scaling -- --passes 5 170 1700 17000
+//! ```
+//!
+//! For each size (obstacles, default 170, 540, 1,700, 5,400, 17,000) it prints the best
+//! over the passes of: the map's free space (`Map::from_spec`: obstacles grown, checked
+//! and merged), MAKLINK (`maklink::maklink`), and the merged constrained Delaunay
+//! triangulation (`Decomposition::triangulate`), each per vertex too (the vertices of
+//! the grown obstacles and the four walls). Then the exponent k of a least-squares fit
+//! t ∝ n^k over all sizes, and between neighbouring sizes.
+#![allow(
+    missing_docs,
+    clippy::expect_used,
+    clippy::print_stdout,
+    clippy::print_stderr,
+    clippy::unwrap_used
+)]
+
+use std::hint::black_box;
+use std::time::{Duration, Instant};
+
+use rcpso_geometry::generate::{GenerateOptions, generate};
+use rcpso_geometry::map::MapOptions;
+use rcpso_geometry::{Decomposition, Map, maklink};
+
+/// The best time of `passes` runs of `f`.
+fn measure<T>(passes: usize, mut f: impl FnMut() -> T) -> Duration {
+    let mut best = Duration::MAX;
+    for _ in 0..passes {
+        let clock = Instant::now();
+        let out = black_box(f());
+        best = best.min(clock.elapsed());
+        drop(out);
+    }
+    best
+}
+
+/// The slope of the least-squares line through `(ln n, ln t)`.
+fn exponent(points: &[(f64, f64)]) -> f64 {
+    let k = points.len() as f64;
+    let (sx, sy) = points
+        .iter()
+        .fold((0.0, 0.0), |(a, b), &(n, t)| (a + n.ln(), b + t.ln()));
+    let (mx, my) = (sx / k, sy / k);
+    let (mut num, mut den) = (0.0, 0.0);
+    for &(n, t) in points {
+        num += (n.ln() - mx) * (t.ln() - my);
+        den += (n.ln() - mx) * (n.ln() - mx);
+    }
+    num / den
+}
+
+fn main() {
+    let mut passes = 3;
+    let mut sizes = Vec::new();
+    let mut args = std::env::args().skip(1);
+    while let Some(arg) = args.next() {
+        if arg == "--passes" {
+            passes = args
+                .next()
+                .and_then(|v| v.parse().ok())
+                .expect("--passes N");
+        } else {
+            sizes.push(arg.parse::<usize>().expect("a number of obstacles"));
+        }
+    }
+    if sizes.is_empty() {
+        sizes = vec![170, 540, 1_700, 5_400, 17_000];
+    }
+    println!(
+        "| obstacles | vertices | free space | per vertex | MAKLINK | per vertex | CDT | per vertex |"
+    );
+    println!("|---|---|---|---|---|---|---|---|");
+    let mut rows: [Vec<(f64, f64)>; 3] = Default::default();
+    for &obstacles in &sizes {
+        let spec = generate(&GenerateOptions {
+            obstacles,
+            seed: 7,
+            size: 36.0 * (obstacles as f64).sqrt().max(10.0),
+            concave_share: 0.25,
+        })
+        .expect("valid generator options");
+        let options = MapOptions::default();
+        let load = measure(passes, || {
+            Map::from_spec(&spec, "scaling", &options).expect("generated maps are valid")
+        });
+        let map = Map::from_spec(&spec, "scaling", &options)
+            .expect("generated maps are valid")
+            .map;
+        let n: usize = map
+            .obstacles()
+            .iter()
+            .map(|o| o.polygon.len())
+            .sum::<usize>()
+            + 4;
+        let mak = measure(passes, || maklink::maklink(&map).expect("decomposes"));
+        let space = map.free_space().expect("a rectangular map");
+        let cdt = measure(passes, || {
+            Decomposition::triangulate(&space).expect("triangulates")
+        });
+        let per = |d: Duration| format!("{:.2} µs", d.as_secs_f64() * 1e6 / n as f64);
+        let ms = |d: Duration| format!("{:.1} ms", d.as_secs_f64() * 1e3);
+        println!(
+            "| {obstacles} | {n} | {} | {} | {} | {} | {} | {} |",
+            ms(load),
+            per(load),
+            ms(mak),
+            per(mak),
+            ms(cdt),
+            per(cdt),
+        );
+        for (row, d) in rows.iter_mut().zip([load, mak, cdt]) {
+            row.push((n as f64, d.as_secs_f64()));
+        }
+    }
+    if sizes.len() >= 2 {
+        for (name, row) in ["free space", "MAKLINK", "CDT"].iter().zip(&rows) {
+            let steps: Vec<String> = row
+                .windows(2)
+                .map(|w| format!("{:.2}", exponent(w)))
+                .collect();
+            println!(
+                "{name}: t ∝ n^{:.2} (least squares over all sizes); between neighbouring sizes {}",
+                exponent(row),
+                steps.join(", ")
+            );
+        }
+    }
+}
