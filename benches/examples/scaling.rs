@@ -12,7 +12,8 @@
 //! and merged), MAKLINK (`maklink::maklink`), and the merged constrained Delaunay
 //! triangulation (`Decomposition::triangulate`), each per vertex too (the vertices of
 //! the grown obstacles and the four walls). Then the exponent k of a least-squares fit
-//! t ∝ n^k over all sizes, and between neighbouring sizes.
+//! t ∝ n^k over all sizes, and between neighbouring sizes. `--only maklink` (or `cdt`)
+//! runs that decomposition alone, for `perf record`.
 #![allow(
     missing_docs,
     clippy::expect_used,
@@ -57,6 +58,7 @@ fn exponent(points: &[(f64, f64)]) -> f64 {
 
 fn main() {
     let mut passes = 3;
+    let mut only: Option<String> = None;
     let mut sizes = Vec::new();
     let mut args = std::env::args().skip(1);
     while let Some(arg) = args.next() {
@@ -65,6 +67,8 @@ fn main() {
                 .next()
                 .and_then(|v| v.parse().ok())
                 .expect("--passes N");
+        } else if arg == "--only" {
+            only = Some(args.next().expect("--only maklink|cdt"));
         } else {
             sizes.push(arg.parse::<usize>().expect("a number of obstacles"));
         }
@@ -98,13 +102,26 @@ fn main() {
             .map(|o| o.polygon.len())
             .sum::<usize>()
             + 4;
-        let mak = measure(passes, || maklink::maklink(&map).expect("decomposes"));
+        let runs = |name: &str| match &only {
+            Some(o) if o != name => 0,
+            _ => passes,
+        };
+        let mak = measure(runs("maklink"), || {
+            maklink::maklink(&map).expect("decomposes")
+        });
         let space = map.free_space().expect("a rectangular map");
-        let cdt = measure(passes, || {
+        let cdt = measure(runs("cdt"), || {
             Decomposition::triangulate(&space).expect("triangulates")
         });
-        let per = |d: Duration| format!("{:.2} µs", d.as_secs_f64() * 1e6 / n as f64);
-        let ms = |d: Duration| format!("{:.1} ms", d.as_secs_f64() * 1e3);
+        let skipped = |d: Duration| d == Duration::MAX;
+        let per = |d: Duration| match skipped(d) {
+            true => "—".to_owned(),
+            false => format!("{:.2} µs", d.as_secs_f64() * 1e6 / n as f64),
+        };
+        let ms = |d: Duration| match skipped(d) {
+            true => "—".to_owned(),
+            false => format!("{:.1} ms", d.as_secs_f64() * 1e3),
+        };
         println!(
             "| {obstacles} | {n} | {} | {} | {} | {} | {} | {} |",
             ms(load),
@@ -120,6 +137,9 @@ fn main() {
     }
     if sizes.len() >= 2 {
         for (name, row) in ["free space", "MAKLINK", "CDT"].iter().zip(&rows) {
+            if row.iter().any(|&(_, t)| t > 1e9) {
+                continue;
+            }
             let steps: Vec<String> = row
                 .windows(2)
                 .map(|w| format!("{:.2}", exponent(w)))

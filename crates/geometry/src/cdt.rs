@@ -12,8 +12,6 @@
 //! Where two components touch, a vertex of one lying on an edge of the other is a
 //! vertex of the other's cells too (straight there).
 
-use std::collections::{BTreeMap, HashMap};
-
 use spade::handles::FixedVertexHandle;
 use spade::{ConstrainedDelaunayTriangulation, InsertionError, Point2, Triangulation};
 
@@ -132,8 +130,11 @@ fn component_cells<'a>(
 ) -> Result<Vec<Polygon>, CdtError> {
     let rings: Vec<(RingId, &Polygon)> = rings.collect();
     let mut cdt = Cdt::new();
-    let mut handles: Vec<Vec<FixedVertexHandle>> = Vec::with_capacity(rings.len());
-    for (_, ring) in &rings {
+    let mut handles: Vec<Vec<FixedVertexHandle>> = vec![Vec::new(); rings.len()];
+    // Each insertion walks from the vertex inserted last: the rings go in along a
+    // Z-order curve, so that the walk from one ring to the next is short.
+    for r in z_order(&rings) {
+        let ring = rings[r].1;
         let mut hs = Vec::with_capacity(ring.len());
         for &p in ring.vertices() {
             let h = cdt
@@ -141,7 +142,7 @@ fn component_cells<'a>(
                 .map_err(|e| vertex_error(ci, p, e))?;
             hs.push(h);
         }
-        handles.push(hs);
+        handles[r] = hs;
     }
     for &p in extra {
         cdt.insert(Point2::new(p.x, p.y))
@@ -163,129 +164,150 @@ fn component_cells<'a>(
         .vertices()
         .map(|v| Point::new(v.position().x, v.position().y))
         .collect();
-    // Triangles (counter-clockwise vertex indices) and the constraint edges.
-    let triangles: Vec<[usize; 3]> = cdt
-        .inner_faces()
-        .map(|f| f.vertices().map(|v| v.fix().index()))
-        .collect();
-    let mut constraint: std::collections::HashSet<(usize, usize)> = Default::default();
-    for e in cdt.undirected_edges() {
-        if e.is_constraint_edge() {
-            let [a, b] = e.vertices().map(|v| v.fix().index());
-            constraint.insert((a, b));
-            constraint.insert((b, a));
-        }
-    }
-    let inside = classify(&triangles, &constraint);
-    merge_cells(ci, &positions, &triangles, &inside, &constraint)
+    let inside = classify(&cdt);
+    merge_cells(ci, &cdt, &positions, &inside)
 }
 
-/// Which triangles lie inside free space: the parity of the constraint edges crossed
-/// on the way from outside the triangulation (a flood fill over triangle neighbours).
-fn classify(
-    triangles: &[[usize; 3]],
-    constraint: &std::collections::HashSet<(usize, usize)>,
-) -> Vec<bool> {
-    let mut of_edge: HashMap<(usize, usize), usize> = HashMap::with_capacity(3 * triangles.len());
-    for (t, tri) in triangles.iter().enumerate() {
-        for k in 0..3 {
-            of_edge.insert((tri[k], tri[(k + 1) % 3]), t);
-        }
+/// The rings' indices sorted along a Z-order (Morton) curve through their first
+/// vertices, quantized to 2¹⁶ steps on either axis of the rings' box (ties by index).
+fn z_order(rings: &[(RingId, &Polygon)]) -> Vec<usize> {
+    let firsts: Vec<Point> = rings.iter().map(|(_, r)| r.vertices()[0]).collect();
+    let (mut lo, mut hi) = (
+        Point::new(f64::MAX, f64::MAX),
+        Point::new(f64::MIN, f64::MIN),
+    );
+    for p in &firsts {
+        lo = lo.inf(p);
+        hi = hi.sup(p);
     }
-    let mut label: Vec<Option<bool>> = vec![None; triangles.len()];
-    let mut stack: Vec<usize> = Vec::new();
-    // Seeds: triangles on the hull, outside unless the hull edge is a constraint.
-    for (t, tri) in triangles.iter().enumerate() {
-        for k in 0..3 {
-            let (a, b) = (tri[k], tri[(k + 1) % 3]);
-            if !of_edge.contains_key(&(b, a)) && label[t].is_none() {
-                label[t] = Some(constraint.contains(&(a, b)));
-                stack.push(t);
+    let step = |v: f64, a: f64, b: f64| -> u32 {
+        let t = if b > a { (v - a) / (b - a) } else { 0.0 };
+        // In [0, 1] by construction; the cast saturates.
+        (t * 65535.0) as u32
+    };
+    let spread = |mut v: u32| -> u64 {
+        let mut out = 0u64;
+        for bit in 0..16 {
+            out |= u64::from(v & 1) << (2 * bit);
+            v >>= 1;
+        }
+        out
+    };
+    let key = |p: &Point| spread(step(p.x, lo.x, hi.x)) | spread(step(p.y, lo.y, hi.y)) << 1;
+    let mut order: Vec<usize> = (0..rings.len()).collect();
+    order.sort_by_key(|&i| (key(&firsts[i]), i));
+    order
+}
+
+/// Which faces (by index) lie inside free space: the parity of the constraint edges
+/// crossed on the way from the outer face (a flood fill over face neighbours).
+fn classify(cdt: &Cdt) -> Vec<bool> {
+    let mut label: Vec<Option<bool>> = vec![None; cdt.num_all_faces()];
+    let mut stack = Vec::new();
+    // Seeds: the faces across the hull, outside unless the hull edge is a constraint.
+    for e in cdt.directed_edges() {
+        let face = e.face();
+        if e.rev().face().is_outer() && !face.is_outer() {
+            let f = face.fix().index();
+            if label[f].is_none() {
+                label[f] = Some(e.is_constraint_edge());
+                stack.push(e);
             }
         }
     }
-    while let Some(t) = stack.pop() {
-        let here = label[t].unwrap_or(false);
-        let tri = triangles[t];
-        for k in 0..3 {
-            let (a, b) = (tri[k], tri[(k + 1) % 3]);
-            if let Some(&u) = of_edge.get(&(b, a))
-                && label[u].is_none()
-            {
-                label[u] = Some(here ^ constraint.contains(&(a, b)));
-                stack.push(u);
+    while let Some(e) = stack.pop() {
+        let here = label[e.face().fix().index()].unwrap_or(false);
+        let mut around = e;
+        for _ in 0..3 {
+            let across = around.rev();
+            let face = across.face();
+            if !face.is_outer() && label[face.fix().index()].is_none() {
+                label[face.fix().index()] = Some(here ^ around.is_constraint_edge());
+                stack.push(across);
             }
+            around = around.next();
         }
     }
     label.into_iter().map(|l| l.unwrap_or(false)).collect()
 }
 
-/// Hertel–Mehlhorn: the inside triangles as cells (directed boundary edges with their
-/// successors and predecessors), diagonals removed longest first when both ends stay
-/// convex.
+/// No edge: the end of a cell's successor lists.
+const NONE: usize = usize::MAX;
+
+/// Hertel–Mehlhorn: the inside triangles as cells (each directed edge with its
+/// successor and predecessor in its cell, by the triangulation's edge indices),
+/// diagonals removed longest first when both ends stay convex.
 fn merge_cells(
     ci: usize,
+    cdt: &Cdt,
     pos: &[Point],
-    triangles: &[[usize; 3]],
     inside: &[bool],
-    constraint: &std::collections::HashSet<(usize, usize)>,
 ) -> Result<Vec<Polygon>, CdtError> {
-    // succ[(u, v)] = w: in its cell the edge (u, v) is followed by (v, w); pred likewise.
-    let mut succ: BTreeMap<(usize, usize), usize> = BTreeMap::new();
-    let mut pred: HashMap<(usize, usize), usize> = HashMap::new();
-    for (tri, _) in triangles.iter().zip(inside).filter(|(_, i)| **i) {
-        for k in 0..3 {
-            let (a, b, c) = (tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]);
-            succ.insert((a, b), c);
-            pred.insert((b, c), a);
+    let edges = cdt.num_directed_edges();
+    // next[e] = f: in its cell the edge e = (u, v) is followed by f = (v, w); prev likewise.
+    let mut next = vec![NONE; edges];
+    let mut prev = vec![NONE; edges];
+    let mut ends = vec![(0, 0); edges];
+    let mut diagonals: Vec<(usize, usize, usize, usize)> = Vec::new();
+    for face in cdt.inner_faces() {
+        if !inside[face.fix().index()] {
+            continue;
+        }
+        for e in face.adjacent_edges() {
+            let i = e.fix().index();
+            let (a, b) = (e.from().fix().index(), e.to().fix().index());
+            ends[i] = (a, b);
+            next[i] = e.next().fix().index();
+            prev[i] = e.prev().fix().index();
+            let across = e.rev().face();
+            if a < b
+                && !e.is_constraint_edge()
+                && !across.is_outer()
+                && inside[across.fix().index()]
+            {
+                diagonals.push((a, b, i, e.rev().fix().index()));
+            }
         }
     }
-    let mut diagonals: Vec<(usize, usize)> = succ
-        .keys()
-        .copied()
-        .filter(|&(a, b)| a < b && !constraint.contains(&(a, b)) && succ.contains_key(&(b, a)))
-        .collect();
-    let len2 = |(a, b): (usize, usize)| (pos[b] - pos[a]).norm_squared();
-    diagonals.sort_by(|&x, &y| len2(y).total_cmp(&len2(x)).then(x.cmp(&y)));
-    for (a, b) in diagonals {
-        let (Some(&n1), Some(&p1), Some(&n2), Some(&p2)) = (
-            succ.get(&(a, b)),
-            pred.get(&(a, b)),
-            succ.get(&(b, a)),
-            pred.get(&(b, a)),
-        ) else {
+    let len2 = |a: usize, b: usize| (pos[b] - pos[a]).norm_squared();
+    diagonals.sort_by(|&(a, b, ..), &(c, d, ..)| {
+        len2(c, d).total_cmp(&len2(a, b)).then((a, b).cmp(&(c, d)))
+    });
+    for (a, b, d, t) in diagonals {
+        let (en1, ep1, en2, ep2) = (next[d], prev[d], next[t], prev[t]);
+        if [en1, ep1, en2, ep2].contains(&NONE) {
             continue;
-        };
+        }
+        let (n1, p1, n2, p2) = (ends[en1].1, ends[ep1].0, ends[en2].1, ends[ep2].0);
         // Merged: … p1, a, n2 … and … p2, b, n1 ….
         if orient(pos[p1], pos[a], pos[n2]) == Orientation::Right
             || orient(pos[p2], pos[b], pos[n1]) == Orientation::Right
         {
             continue;
         }
-        succ.remove(&(a, b));
-        succ.remove(&(b, a));
-        pred.remove(&(a, b));
-        pred.remove(&(b, a));
-        succ.insert((p1, a), n2);
-        pred.insert((a, n2), p1);
-        succ.insert((p2, b), n1);
-        pred.insert((b, n1), p2);
+        for e in [d, t] {
+            next[e] = NONE;
+            prev[e] = NONE;
+        }
+        next[ep1] = en2;
+        prev[en2] = ep1;
+        next[ep2] = en1;
+        prev[en1] = ep2;
     }
     // Walk the cells.
-    let mut seen: std::collections::HashSet<(usize, usize)> = Default::default();
+    let mut seen = vec![false; edges];
     let mut cells = Vec::new();
-    for (&start, _) in succ.iter() {
-        if seen.contains(&start) {
+    for start in 0..edges {
+        if seen[start] || next[start] == NONE {
             continue;
         }
         let mut ring = Vec::new();
         let mut e = start;
         loop {
-            seen.insert(e);
-            ring.push(pos[e.0]);
-            let Some(&w) = succ.get(&e) else { break };
-            e = (e.1, w);
-            if e == start || ring.len() > succ.len() {
+            seen[e] = true;
+            ring.push(pos[ends[e].0]);
+            e = next[e];
+            if e == start || e == NONE || ring.len() > edges {
                 break;
             }
         }
@@ -305,19 +327,14 @@ fn merge_cells(
             problem,
         })?);
     }
+    // By their vertex lists: the coordinates y, x of one vertex after another.
     cells.sort_by(|a, b| {
-        let key = |p: &Polygon| {
-            p.vertices()
-                .iter()
-                .flat_map(|v| [v.y, v.x])
-                .collect::<Vec<f64>>()
-        };
-        let (ka, kb) = (key(a), key(b));
-        ka.iter()
-            .zip(&kb)
-            .map(|(x, y)| x.total_cmp(y))
+        let (va, vb) = (a.vertices(), b.vertices());
+        va.iter()
+            .zip(vb)
+            .map(|(p, q)| p.y.total_cmp(&q.y).then(p.x.total_cmp(&q.x)))
             .find(|o| o.is_ne())
-            .unwrap_or(ka.len().cmp(&kb.len()))
+            .unwrap_or(va.len().cmp(&vb.len()))
     });
     Ok(cells)
 }

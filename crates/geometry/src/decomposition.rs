@@ -3,7 +3,7 @@
 //! ([`Decomposition::from_cells`]: a triangulation's merged triangles, a navigation
 //! mesh's faces).
 
-use std::collections::{HashMap, HashSet};
+use foldhash::{HashMap, HashMapExt, HashSet, HashSetExt};
 
 use serde::{Deserialize, Serialize};
 

@@ -22,7 +22,7 @@
 //! (`map::overlay::snap_margin`), so that the snapping cannot move the free
 //! space's boundary into a grown obstacle.
 
-use std::collections::HashMap;
+use foldhash::{HashMap, HashMapExt};
 
 use rstar::{Envelope as _, RTree};
 

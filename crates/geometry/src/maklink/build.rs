@@ -1,7 +1,9 @@
 //! The greedy MAKLINK construction: pinned links first, then candidates shortest first.
 
 use std::cmp::Reverse;
-use std::collections::{BinaryHeap, HashMap, HashSet};
+use std::collections::BinaryHeap;
+
+use foldhash::{HashMap, HashSet, HashSetExt};
 
 use rstar::RTree;
 use rstar::primitives::GeomWithData;

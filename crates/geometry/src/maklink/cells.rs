@@ -1,8 +1,8 @@
 //! The free cells: faces of the planar subdivision of the bounds by obstacle edges,
 //! walls and free links, traced with a half-edge walk.
 
+use foldhash::{HashMap, HashMapExt};
 use std::cmp::Ordering;
-use std::collections::HashMap;
 
 use super::{Cell, Link, LinkEnd, Wall};
 use crate::polygon::PolygonError;

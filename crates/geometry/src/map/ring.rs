@@ -224,8 +224,7 @@ pub(crate) fn contacts(
         }
     }
     let edge_tree = RTree::bulk_load(edge_boxes.clone());
-    let mut points: std::collections::HashMap<(usize, usize), Vec<ContactPoint>> =
-        std::collections::HashMap::new();
+    let mut points: foldhash::HashMap<(usize, usize), Vec<ContactPoint>> = Default::default();
     let edge_of = |k: usize| {
         let (pi, ei) = edges[k];
         let p = polygons[pi];

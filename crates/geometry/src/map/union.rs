@@ -10,7 +10,7 @@
 //! once more. The outer ring is then cleaned of repeated and collinear vertices and
 //! checked simple with the exact predicates.
 
-use std::collections::HashMap;
+use foldhash::{HashMap, HashMapExt};
 
 use super::overlay::{self, Shape, rings_bounds};
 use super::ring::{clean_ring, find_self_intersection};
