@@ -79,8 +79,8 @@ pub(crate) struct Cells {
     first: Vec<u32>,
     /// The cells' vertices, counter-clockwise, cell after cell.
     pub(super) vertices: Vec<Vertex>,
-    /// Per cell: a dead end (one link, no bend corner, both ends of its link vertices
-    /// of the cell across), never worth entering unless the goal is in it.
+    /// Per cell: a dead end (one link, both ends of its link vertices of the cell
+    /// across, no bend corner but those), never worth entering unless the goal is in it.
     pub(super) dead_end: Vec<bool>,
     /// Per cell: its index in the decomposition.
     pub(super) original: Vec<u32>,
@@ -307,19 +307,24 @@ impl Cells {
         });
     }
 
-    /// Whether cell `c` is a dead end: exactly one link edge, no bend corner, and both
-    /// ends of the link edge vertices of the cell across (so whoever sees them sees them
-    /// from there).
+    /// Whether cell `c` is a dead end: exactly one link edge, both of its ends vertices
+    /// of the cell across (so whoever sees them sees them from there), and no bend
+    /// corner but those two. A path that enters such a cell leaves it by the same edge,
+    /// which the straight piece along the edge beats, so only a path to the goal in it
+    /// enters it (Polyanya's dead-end pruning); a bend corner elsewhere in the cell could
+    /// be the free space's only way past an obstacle touching itself there, so it keeps
+    /// the cell open.
     fn dead_end_test(&self, c: usize) -> bool {
         let r = self.range(c);
         let v = &self.vertices;
-        if r.clone().any(|k| v[k].bend != NONE) {
-            return false;
-        }
         let mut links = r.clone().filter(|&k| v[k].across != NONE);
         let (Some(k), None) = (links.next(), links.next()) else {
             return false;
         };
+        let next = if k + 1 == r.end { r.start } else { k + 1 };
+        if r.clone().any(|j| v[j].bend != NONE && j != k && j != next) {
+            return false;
+        }
         self.shared_ends(c, k)
     }
 

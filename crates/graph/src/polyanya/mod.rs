@@ -18,7 +18,7 @@
 //! (f = g + its distance to the goal); its views are made when it comes off the list.
 //! Pruning, as in the paper: a corner becomes a root again only when reached by a
 //! strictly shorter g (root-level pruning; its older nodes are dropped when popped);
-//! cells that lead nowhere (one link, no bend corner, not the goal's) are not entered
+//! cells that lead nowhere (one link, no bend corner but its ends, not the goal's) are not entered
 //! (dead ends); and a node with a single successor from the same root is expanded at
 //! once, without the open list (intermediate expansions).
 //!
