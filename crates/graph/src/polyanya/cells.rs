@@ -20,11 +20,8 @@ pub(crate) struct Vertex {
     pub across: u32,
     /// The link the edge lies on, or `NONE`.
     pub link: u32,
-    /// Whether the cell across is a dead end.
-    pub dead: bool,
-    /// Whether both ends of the edge are vertices of the cell across too (so a cone
-    /// coming in across it had them in view already).
-    pub shared: bool,
+    /// [`DEAD`], [`SHARED`] and [`LONELY`].
+    flags: u8,
     /// The edge's index in the cell across, if it is that cell's only edge on the link
     /// and shared (`NO_BACK` otherwise, and for a cell across of more than 65,535
     /// vertices): where a cone coming in across it enters. Sixteen bits, so that a
@@ -35,7 +32,34 @@ pub(crate) struct Vertex {
 /// No [`Vertex::back`].
 const NO_BACK: u16 = u16::MAX;
 
+/// [`Vertex::flags`]: the cell across is a dead end.
+const DEAD: u8 = 1;
+/// [`Vertex::flags`]: both ends of the edge are vertices of the cell across too (so a
+/// cone coming in across it had them in view already).
+const SHARED: u8 = 2;
+/// [`Vertex::flags`]: the vertex is a bend corner with at most one cell round it that
+/// is not a dead end, its angle there not straight. Seen from that cell, the view on
+/// past the corner misses the cell (the ray arrives through the cell's angle, under 180
+/// degrees, and the view turns away from it), so unless the start or the goal is in a
+/// dead end, a path never bends there.
+const LONELY: u8 = 4;
+
 impl Vertex {
+    /// Whether the cell across is a dead end.
+    pub(super) fn dead(&self) -> bool {
+        self.flags & DEAD != 0
+    }
+
+    /// Whether both ends of the edge are vertices of the cell across too.
+    pub(super) fn shared(&self) -> bool {
+        self.flags & SHARED != 0
+    }
+
+    /// Whether the vertex is a lonely bend corner ([`LONELY`]).
+    pub(super) fn lonely(&self) -> bool {
+        self.flags & LONELY != 0
+    }
+
     /// [`Vertex::back`] as an index, or `NONE`.
     pub(super) fn back(&self) -> u32 {
         if self.back == NO_BACK {
@@ -187,8 +211,7 @@ impl Cells {
                     },
                     across: acr.map_or(NONE, |a| internal[a.cell]),
                     link: acr.map_or(NONE, |a| to_u32(a.link)),
-                    dead: false,
-                    shared: false,
+                    flags: 0,
                     back: NO_BACK,
                 });
             }
@@ -202,8 +225,12 @@ impl Cells {
             for k in cells.range(c) {
                 let shared = cells.shared_ends(c, k);
                 let v = &mut cells.vertices[k];
-                v.dead = v.across != NONE && cells.dead_end[v.across as usize];
-                v.shared = shared;
+                if v.across != NONE && cells.dead_end[v.across as usize] {
+                    v.flags |= DEAD;
+                }
+                if shared {
+                    v.flags |= SHARED;
+                }
             }
         }
         for c in 0..n {
@@ -213,7 +240,7 @@ impl Cells {
                     let other = cells.range(v.across as usize);
                     let mut on = other.clone().filter(|&o| cells.vertices[o].link == v.link);
                     if let (Some(o), None) = (on.next(), on.next())
-                        && cells.vertices[o].shared
+                        && cells.vertices[o].shared()
                     {
                         cells.vertices[k].back = u16::try_from(o - other.start).unwrap_or(NO_BACK);
                     }
@@ -237,6 +264,21 @@ impl Cells {
                 b,
                 fan: (first, to_u32(cells.fan.len())),
             });
+        }
+        let lonely: Vec<bool> = (0..cells.corners.len())
+            .map(|id| {
+                let mut live = cells.fan(id).iter().filter(|view| !view.dead);
+                match (live.next(), live.next()) {
+                    (None, _) => true,
+                    (Some(view), None) => !view.flat,
+                    _ => false,
+                }
+            })
+            .collect();
+        for v in &mut cells.vertices {
+            if v.bend != NONE && lonely[v.bend as usize] {
+                v.flags |= LONELY;
+            }
         }
         cells.grid = grid(&boxes, &internal, min, max);
         cells

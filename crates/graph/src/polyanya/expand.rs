@@ -33,8 +33,11 @@ pub(super) fn expand(cells: &Cells, s: &mut Scratch, at: u32, goal: Point) {
     }
     let entered = |k: usize| {
         let v = cells.vertices[k];
-        n.link != NONE && v.link == n.link && v.shared
+        n.link != NONE && v.link == n.link && v.shared()
     };
+    // A lonely corner is skipped where the ray to it surely arrives through the cell's
+    // angle there: from a root in the cell (the start's cells, a bend's views).
+    let skip_lonely = s.lonely_ok && n.link == NONE;
     for k in range.clone() {
         let v = cells.vertices[k];
         let id = v.bend;
@@ -44,7 +47,12 @@ pub(super) fn expand(cells: &Cells, s: &mut Scratch, at: u32, goal: Point) {
             k - 1
         };
         // The ends of the link the cone came in by were in the parent's view already.
-        if id != NONE && id != root.corner && !entered(k) && !entered(previous) {
+        if id != NONE
+            && id != root.corner
+            && !(skip_lonely && v.lonely())
+            && !entered(k)
+            && !entered(previous)
+        {
             let x = v.at;
             let g = root.g + dist(q, x);
             if g < s.best[id as usize]
@@ -54,7 +62,7 @@ pub(super) fn expand(cells: &Cells, s: &mut Scratch, at: u32, goal: Point) {
                 bend(s, at, id, x, turn, g, goal);
             }
         }
-        if v.across == NONE || v.link == n.link || (v.dead && !s.goal_cell[v.across as usize]) {
+        if v.across == NONE || v.link == n.link || (v.dead() && !s.goal_cell[v.across as usize]) {
             continue;
         }
         let j = if k + 1 == range.end {
@@ -241,6 +249,7 @@ impl Here<'_> {
         if id != NONE
             && id != self.root.corner
             && !entry_end
+            && !(s.lonely_ok && v.lonely())
             && pr != Orientation::Right
             && pl != Orientation::Left
         {
@@ -255,7 +264,7 @@ impl Here<'_> {
         if own
             || v.link == self.node.link
             || v.across == NONE
-            || (v.dead && !s.goal_cell[v.across as usize])
+            || (v.dead() && !s.goal_cell[v.across as usize])
         {
             return;
         }

@@ -18,9 +18,12 @@
 //! (f = g + its distance to the goal); its views are made when it comes off the list.
 //! Pruning, as in the paper: a corner becomes a root again only when reached by a
 //! strictly shorter g (root-level pruning; its older nodes are dropped when popped);
-//! cells that lead nowhere (one link, no bend corner but its ends, not the goal's) are not entered
-//! (dead ends); and a node with a single successor from the same root is expanded at
-//! once, without the open list (intermediate expansions).
+//! cells that lead nowhere (one link, no bend corner but its ends, not the goal's) are
+//! not entered (dead ends), and a corner with a single cell round it that is not a dead
+//! end (its angle there not straight) is never a root unless the start or the goal is
+//! in a dead end (the view on past it misses that cell); and a node with a single
+//! successor from the same root is expanded at once, without the open list
+//! (intermediate expansions).
 //!
 //! Every topological decision (which side, which cone) is an exact orientation test on
 //! input points: cone bounds are rays from the root through mesh vertices (or away from
@@ -118,6 +121,9 @@ pub(crate) struct Scratch {
     touched: Vec<u32>,
     /// Per cell: whether it holds the goal.
     goal_cell: Vec<bool>,
+    /// Whether neither the start nor the goal is in a dead end: lonely corners
+    /// ([`cells::Vertex::lonely`]) are then never bends.
+    lonely_ok: bool,
     /// Successors of the node being expanded: (f, node).
     batch: Vec<(f64, Node)>,
     /// Nodes to expand now (a bend's views).
@@ -216,6 +222,10 @@ pub(crate) fn search(
         for &c in &goal_cells {
             s.goal_cell[c as usize] = true;
         }
+        s.lonely_ok = !start_cells
+            .iter()
+            .chain(&goal_cells)
+            .any(|&c| cells.dead_end[c as usize]);
         let found = run(cells, s, start, &start_cells, goal, limits);
         for &c in &goal_cells {
             s.goal_cell[c as usize] = false;

@@ -3,7 +3,9 @@
 //! paths.
 
 use rcpso_geometry::{Decomposition, Polygon};
-use rcpso_graph::{dijkstra_path, exact_corridor, global_shortest_path};
+use rcpso_graph::{
+    Navigator, dijkstra_path, exact_corridor, global_shortest_path, visibility_graph_shortest_path,
+};
 
 use crate::common::{paper, pt, random};
 
@@ -41,6 +43,72 @@ fn l_room_bends_at_the_reflex_corner_of_the_boundary() {
     // In sight of each other: straight.
     let straight = global_shortest_path(&dec, pt(0.2, 0.2), pt(1.9, 0.8)).unwrap();
     assert_eq!(straight.points.len(), 2);
+}
+
+/// A room with a notch: the pentagon A = (0,0) (4,0) (4,2) (2,4) (0,4) and the triangle
+/// D = (4,2) (4.5,4.5) (2,4) on its slanted edge. Both ends of the link are bend corners
+/// (191 degrees of free space each), D is a dead end (one link, no other bend corner),
+/// and the two corners are lonely (A is the only other cell round them, its angle 135
+/// degrees). A path into the notch, out of it and within the room bends as by hand and
+/// as the visibility-graph search has it.
+#[test]
+fn a_notch_behind_lonely_corners_is_entered_only_for_the_start_or_the_goal() {
+    let room = Polygon::new(vec![
+        pt(0.0, 0.0),
+        pt(4.0, 0.0),
+        pt(4.0, 2.0),
+        pt(2.0, 4.0),
+        pt(0.0, 4.0),
+    ])
+    .unwrap();
+    let notch = Polygon::new(vec![pt(4.0, 2.0), pt(4.5, 4.5), pt(2.0, 4.0)]).unwrap();
+    let dec = Decomposition::from_cells(vec![room, notch]).unwrap();
+    let navigator = Navigator::new(&dec).unwrap();
+    let (x, y) = (pt(4.0, 2.0), pt(2.0, 4.0));
+    let (room_a, room_b) = (pt(3.9, 0.1), pt(0.1, 3.9));
+    let (notch_a, notch_b) = (pt(4.4, 4.3), pt(2.3, 4.05));
+    let via = |s, c, g| nalgebra::distance(&s, &c) + nalgebra::distance(&c, &g);
+    let cases = [
+        (
+            room_a,
+            notch_a,
+            vec![room_a, x, notch_a],
+            via(room_a, x, notch_a),
+        ),
+        (
+            notch_a,
+            room_a,
+            vec![notch_a, x, room_a],
+            via(notch_a, x, room_a),
+        ),
+        (
+            room_b,
+            notch_b,
+            vec![room_b, y, notch_b],
+            via(room_b, y, notch_b),
+        ),
+        (
+            notch_a,
+            notch_b,
+            vec![notch_a, notch_b],
+            nalgebra::distance(&notch_a, &notch_b),
+        ),
+        (
+            room_a,
+            room_b,
+            vec![room_a, room_b],
+            nalgebra::distance(&room_a, &room_b),
+        ),
+    ];
+    for (s, g, points, length) in cases {
+        let path = navigator.shortest_path(s, g).unwrap();
+        assert_eq!(path.points, points, "from {s:?} to {g:?}");
+        assert!((path.length - length).abs() < 1e-12, "from {s:?} to {g:?}");
+        let old = visibility_graph_shortest_path(&dec, s, g).unwrap();
+        assert_eq!(path.points, old.points);
+        assert_eq!(path.length.to_bits(), old.length.to_bits());
+        assert_eq!(path.links, old.links);
+    }
 }
 
 /// MAKLINK's cells, handed to [`Decomposition::from_cells`], give the same shortest
