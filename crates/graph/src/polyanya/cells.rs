@@ -6,6 +6,7 @@ use rcpso_geometry::Point;
 use rcpso_geometry::predicates::{Orientation, orient};
 
 use crate::mesh::Mesh;
+use crate::visibility::orient_filtered;
 
 /// No index.
 pub(super) const NONE: u32 = u32::MAX;
@@ -130,7 +131,15 @@ struct Grid {
     ny: usize,
     /// Per bucket (row after row), where its cells start in `cells`.
     first: Vec<u32>,
-    cells: Vec<u32>,
+    cells: Vec<Entry>,
+}
+
+/// A cell listed in a bucket, with its bounding box (tested before the polygon).
+#[derive(Clone, Copy, Debug)]
+struct Entry {
+    cell: u32,
+    min: Point,
+    max: Point,
 }
 
 impl Grid {
@@ -305,7 +314,7 @@ impl Cells {
     /// order.
     ///
     /// # Complexity
-    /// O(cells in `p`'s bucket x their sizes).
+    /// O(cells in `p`'s bucket), plus the sizes of those whose bounding box holds `p`.
     pub(super) fn locate(&self, p: Point, out: &mut Vec<u32>) {
         out.clear();
         if !(p.x.is_finite() && p.y.is_finite()) {
@@ -314,10 +323,10 @@ impl Cells {
         let g = &self.grid;
         let (i, j) = g.bucket(p);
         let b = j * g.nx + i;
-        for &c in &g.cells[g.first[b] as usize..g.first[b + 1] as usize] {
-            let r = self.range(c as usize);
-            if contains(&self.vertices[r], p) {
-                out.push(c);
+        for e in &g.cells[g.first[b] as usize..g.first[b + 1] as usize] {
+            let inside = e.min.x <= p.x && p.x <= e.max.x && e.min.y <= p.y && p.y <= e.max.y;
+            if inside && contains(&self.vertices[self.range(e.cell as usize)], p) {
+                out.push(e.cell);
             }
         }
         out.sort_unstable();
@@ -384,10 +393,19 @@ impl Cells {
     }
 }
 
-/// Whether the closed convex counter-clockwise polygon of `vs` holds `p` (exact).
+/// Whether the closed convex counter-clockwise polygon of `vs` holds `p` (exact: the
+/// filtered orientation test gives `orient`'s answers).
 fn contains(vs: &[Vertex], p: Point) -> bool {
     let n = vs.len();
-    n >= 3 && (0..n).all(|j| orient(vs[j].at, vs[(j + 1) % n].at, p) != Orientation::Right)
+    if n < 3 {
+        return false;
+    }
+    let mut a = vs[n - 1].at;
+    vs.iter().all(|v| {
+        let right = orient_filtered(a, v.at, p) == Orientation::Right;
+        a = v.at;
+        !right
+    })
 }
 
 /// The point-location grid of cells with bounding boxes `boxes` (renumbered by
@@ -437,7 +455,7 @@ fn grid(boxes: &[rcpso_geometry::Bounds], internal: &[u32], min: Point, max: Poi
     }
     first[nx * ny] = at;
     let mut fill = first.clone();
-    let mut cells = vec![0u32; at as usize];
+    let mut cells = vec![Entry { cell: 0, min, max }; at as usize];
     let mut order: Vec<usize> = (0..boxes.len()).collect();
     order.sort_by_key(|&c| internal[c]);
     for c in order {
@@ -445,7 +463,11 @@ fn grid(boxes: &[rcpso_geometry::Bounds], internal: &[u32], min: Point, max: Poi
         for j in js {
             for i in is.clone() {
                 let slot = &mut fill[j * nx + i];
-                cells[*slot as usize] = internal[c];
+                cells[*slot as usize] = Entry {
+                    cell: internal[c],
+                    min: boxes[c].min,
+                    max: boxes[c].max,
+                };
                 *slot += 1;
             }
         }
