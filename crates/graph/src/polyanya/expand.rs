@@ -10,7 +10,8 @@ use crate::visibility::{Ray, clip, in_cone, meet, orient_filtered, turn};
 
 /// Expands node `at`: the goal if in view (onto the open list), new roots at the bend
 /// corners in view (onto the open list), and the cones through the cell's links (into
-/// `s.batch`).
+/// `s.batch`, with the vertices of the edge each crosses; their f is computed only if they go onto the
+/// open list, see [`through`]).
 pub(super) fn expand(cells: &Cells, s: &mut Scratch, at: u32, goal: Point) {
     let n = s.nodes[at as usize];
     let root = s.roots[n.root as usize];
@@ -74,9 +75,7 @@ pub(super) fn expand(cells: &Cells, s: &mut Scratch, at: u32, goal: Point) {
         let Some(cone) = clip(q, n.cone, n.wedge, a, b) else {
             continue;
         };
-        let f = root.g + through(q, cone, a, b, goal);
         s.batch.push((
-            f,
             Node {
                 cell: v.across,
                 link: v.link,
@@ -86,6 +85,7 @@ pub(super) fn expand(cells: &Cells, s: &mut Scratch, at: u32, goal: Point) {
                 wedge: false,
                 entry: v.back(),
             },
+            (to_u32(k), to_u32(j)),
         ));
     }
 }
@@ -118,7 +118,7 @@ fn expand_cone(
     let root = s.roots[n.root as usize];
     let q = root.at;
     let range = cells.range(n.cell as usize);
-    let vs = &cells.vertices[range];
+    let vs = &cells.vertices[range.clone()];
     let m = vs.len();
     // From an edge: the vertices strictly between its right end and its left end
     // (counter-clockwise) face the cone. From a vertex (the root): all others do, and
@@ -139,6 +139,7 @@ fn expand_cone(
     };
     let here = Here {
         cells,
+        base: to_u32(range.start),
         at,
         node: n,
         root,
@@ -217,6 +218,8 @@ fn expand_cone(
 /// What [`expand_cone`] expands: the node, its root and cone, and the goal.
 struct Here<'c> {
     cells: &'c Cells,
+    /// Where the cell's vertices start.
+    base: u32,
     at: u32,
     node: Node,
     root: Root,
@@ -284,9 +287,7 @@ impl Here<'_> {
             if keep_r { r } else { Ray::To(a) },
             if keep_l { l } else { Ray::To(b) },
         );
-        let f = self.root.g + through(q, cone, a, b, goal);
         s.batch.push((
-            f,
             Node {
                 cell: v.across,
                 link: v.link,
@@ -296,6 +297,7 @@ impl Here<'_> {
                 wedge: false,
                 entry: v.back(),
             },
+            (self.base + to_u32(i), self.base + to_u32(j)),
         ));
     }
 }
@@ -435,7 +437,7 @@ fn half_plane(x: Point, (r, l): (Ray, Ray), w: Point, u: Point) -> Cut {
 /// The length from `q` to `t` through the interval of edge `a -> b` that the cone
 /// `(r, l)` from `q` crosses, `t` mirrored across the edge's line when on `q`'s side
 /// (the paper's heuristic; floating point, a lower bound up to rounding).
-fn through(q: Point, (r, l): (Ray, Ray), a: Point, b: Point, t: Point) -> f64 {
+pub(super) fn through(q: Point, (r, l): (Ray, Ray), a: Point, b: Point, t: Point) -> f64 {
     let e = b - a;
     let cross = |p: Point| e.x * (p.y - a.y) - e.y * (p.x - a.x);
     let (cq, ct) = (cross(q), cross(t));

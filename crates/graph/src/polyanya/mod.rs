@@ -44,7 +44,7 @@ mod open;
 
 pub(crate) use cells::Cells;
 use cells::{NONE, to_u32};
-use expand::{expand, views};
+use expand::{expand, through, views};
 use open::{Kind, Open};
 
 /// A root: where a path piece starts, the corner there (`NONE` for the start), the
@@ -124,8 +124,10 @@ pub(crate) struct Scratch {
     /// Whether neither the start nor the goal is in a dead end: lonely corners
     /// ([`cells::Vertex::lonely`]) are then never bends.
     lonely_ok: bool,
-    /// Successors of the node being expanded: (f, node).
-    batch: Vec<(f64, Node)>,
+    /// Successors of the node being expanded, each with the vertices (indices into
+    /// [`Cells`]' vertices) of the edge its cone crosses (a single one is expanded at
+    /// once, without its f).
+    batch: Vec<(Node, (u32, u32))>,
     /// Nodes to expand now (a bend's views).
     stack: Vec<u32>,
     /// The work units done in this query.
@@ -372,7 +374,7 @@ fn expand_all(
             }
             // A single successor from the same root: expand it at once.
             match s.batch.as_slice() {
-                [(_, only)] if only.root == n.root => {
+                [(only, _)] if only.root == n.root => {
                     let only = *only;
                     s.batch.clear();
                     s.nodes.push(only);
@@ -380,7 +382,13 @@ fn expand_all(
                 }
                 _ => {
                     let batch = std::mem::take(&mut s.batch);
-                    for &(f, child) in &batch {
+                    for &(child, (a, b)) in &batch {
+                        let root = s.roots[child.root as usize];
+                        let (a, b) = (cells.vertices[a as usize].at, cells.vertices[b as usize].at);
+                        let f = match child.cone {
+                            Some(cone) => root.g + through(root.at, cone, a, b, goal),
+                            None => root.g,
+                        };
                         push(s, f, child);
                     }
                     s.batch = batch;
