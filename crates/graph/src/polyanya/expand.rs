@@ -8,10 +8,10 @@ use super::cells::{self, Cells, NONE, to_u32};
 use super::{Kind, Node, Open, Root, Scratch, dist};
 use crate::visibility::{Ray, clip, in_cone, meet, orient_filtered, turn};
 
-/// Expands node `at`: the goal if in view (onto the open list), new roots at the bend
-/// corners in view (onto the open list), and the cones through the cell's links (into
-/// `s.batch`, with the vertices of the edge each crosses; their f is computed only if they go onto the
-/// open list, see [`through`]).
+/// Expands node `at`: the goal if in view (onto the open list, and nothing else), else
+/// new roots at the bend corners in view (onto the open list) and the cones through the
+/// cell's links (into `s.batch`, with the vertices of the edge each crosses; their f is
+/// computed only if they go onto the open list, see [`through`]).
 pub(super) fn expand(cells: &Cells, s: &mut Scratch, at: u32, goal: Point) {
     let n = s.nodes[at as usize];
     let root = s.roots[n.root as usize];
@@ -23,8 +23,13 @@ pub(super) fn expand(cells: &Cells, s: &mut Scratch, at: u32, goal: Point) {
         Some(cone) => in_cone(q, cone, x),
     };
     if s.goal_cell[cell] && (n.cone.is_none() || visible(goal)) {
+        // The goal in view: nothing else from here is shorter (a bend or a cone through
+        // a link has f = g + a length from q to the goal through a point, at least the
+        // straight one), and of equal f the goal pops first, so the rest is never
+        // expanded before the search ends.
         s.open
             .push(Open::new(root.g + dist(q, goal), (Kind::Goal, at)));
+        return;
     }
     if let (Some(cone), false) = (n.cone, n.wedge)
         && n.entry != NONE
