@@ -9,7 +9,9 @@
 //! Nodes are expanded in order of f = g + h: g is the length to the root, h the length
 //! from the root through the interval to the goal (the goal mirrored across the link's
 //! line when it is on the root's side), a lower bound, so the first goal popped is the
-//! optimum. Expanding a node pushes its cone through the links of its cell (the
+//! optimum. A node that sees the goal pushes the goal and nothing else (all else from
+//! it is at least as long, and of equal f the goal pops first). Expanding another node
+//! pushes its cone through the links of its cell (the
 //! observable successors); every bend corner (a reflex corner of the free space) the
 //! cone sees along a ray that touches the obstacle there, rather than running into it,
 //! becomes a new root (the non-observable successors: the view from the ray's
