@@ -6,6 +6,7 @@ use rcpso_geometry::Point;
 use rcpso_geometry::predicates::{Orientation, orient};
 
 use crate::mesh::Mesh;
+use crate::visibility::orient_filtered;
 
 /// No index.
 pub(super) const NONE: u32 = u32::MAX;
@@ -20,11 +21,8 @@ pub(crate) struct Vertex {
     pub across: u32,
     /// The link the edge lies on, or `NONE`.
     pub link: u32,
-    /// Whether the cell across is a dead end.
-    pub dead: bool,
-    /// Whether both ends of the edge are vertices of the cell across too (so a cone
-    /// coming in across it had them in view already).
-    pub shared: bool,
+    /// [`DEAD`], [`SHARED`] and [`LONELY`].
+    flags: u8,
     /// The edge's index in the cell across, if it is that cell's only edge on the link
     /// and shared (`NO_BACK` otherwise, and for a cell across of more than 65,535
     /// vertices): where a cone coming in across it enters. Sixteen bits, so that a
@@ -35,7 +33,34 @@ pub(crate) struct Vertex {
 /// No [`Vertex::back`].
 const NO_BACK: u16 = u16::MAX;
 
+/// [`Vertex::flags`]: the cell across is a dead end.
+const DEAD: u8 = 1;
+/// [`Vertex::flags`]: both ends of the edge are vertices of the cell across too (so a
+/// cone coming in across it had them in view already).
+const SHARED: u8 = 2;
+/// [`Vertex::flags`]: the vertex is a bend corner with at most one cell round it that
+/// is not a dead end, its angle there not straight. Seen from that cell, the view on
+/// past the corner misses the cell (the ray arrives through the cell's angle, under 180
+/// degrees, and the view turns away from it), so unless the start or the goal is in a
+/// dead end, a path never bends there.
+const LONELY: u8 = 4;
+
 impl Vertex {
+    /// Whether the cell across is a dead end.
+    pub(super) fn dead(&self) -> bool {
+        self.flags & DEAD != 0
+    }
+
+    /// Whether both ends of the edge are vertices of the cell across too.
+    pub(super) fn shared(&self) -> bool {
+        self.flags & SHARED != 0
+    }
+
+    /// Whether the vertex is a lonely bend corner ([`LONELY`]).
+    pub(super) fn lonely(&self) -> bool {
+        self.flags & LONELY != 0
+    }
+
     /// [`Vertex::back`] as an index, or `NONE`.
     pub(super) fn back(&self) -> u32 {
         if self.back == NO_BACK {
@@ -79,8 +104,8 @@ pub(crate) struct Cells {
     first: Vec<u32>,
     /// The cells' vertices, counter-clockwise, cell after cell.
     pub(super) vertices: Vec<Vertex>,
-    /// Per cell: a dead end (one link, no bend corner, both ends of its link vertices
-    /// of the cell across), never worth entering unless the goal is in it.
+    /// Per cell: a dead end (one link, both ends of its link vertices of the cell
+    /// across, no bend corner but those), never worth entering unless the goal is in it.
     pub(super) dead_end: Vec<bool>,
     /// Per cell: its index in the decomposition.
     pub(super) original: Vec<u32>,
@@ -106,7 +131,15 @@ struct Grid {
     ny: usize,
     /// Per bucket (row after row), where its cells start in `cells`.
     first: Vec<u32>,
-    cells: Vec<u32>,
+    cells: Vec<Entry>,
+}
+
+/// A cell listed in a bucket, with its bounding box (tested before the polygon).
+#[derive(Clone, Copy, Debug)]
+struct Entry {
+    cell: u32,
+    min: Point,
+    max: Point,
 }
 
 impl Grid {
@@ -187,8 +220,7 @@ impl Cells {
                     },
                     across: acr.map_or(NONE, |a| internal[a.cell]),
                     link: acr.map_or(NONE, |a| to_u32(a.link)),
-                    dead: false,
-                    shared: false,
+                    flags: 0,
                     back: NO_BACK,
                 });
             }
@@ -202,8 +234,12 @@ impl Cells {
             for k in cells.range(c) {
                 let shared = cells.shared_ends(c, k);
                 let v = &mut cells.vertices[k];
-                v.dead = v.across != NONE && cells.dead_end[v.across as usize];
-                v.shared = shared;
+                if v.across != NONE && cells.dead_end[v.across as usize] {
+                    v.flags |= DEAD;
+                }
+                if shared {
+                    v.flags |= SHARED;
+                }
             }
         }
         for c in 0..n {
@@ -213,7 +249,7 @@ impl Cells {
                     let other = cells.range(v.across as usize);
                     let mut on = other.clone().filter(|&o| cells.vertices[o].link == v.link);
                     if let (Some(o), None) = (on.next(), on.next())
-                        && cells.vertices[o].shared
+                        && cells.vertices[o].shared()
                     {
                         cells.vertices[k].back = u16::try_from(o - other.start).unwrap_or(NO_BACK);
                     }
@@ -237,6 +273,21 @@ impl Cells {
                 b,
                 fan: (first, to_u32(cells.fan.len())),
             });
+        }
+        let lonely: Vec<bool> = (0..cells.corners.len())
+            .map(|id| {
+                let mut live = cells.fan(id).iter().filter(|view| !view.dead);
+                match (live.next(), live.next()) {
+                    (None, _) => true,
+                    (Some(view), None) => !view.flat,
+                    _ => false,
+                }
+            })
+            .collect();
+        for v in &mut cells.vertices {
+            if v.bend != NONE && lonely[v.bend as usize] {
+                v.flags |= LONELY;
+            }
         }
         cells.grid = grid(&boxes, &internal, min, max);
         cells
@@ -263,7 +314,7 @@ impl Cells {
     /// order.
     ///
     /// # Complexity
-    /// O(cells in `p`'s bucket x their sizes).
+    /// O(cells in `p`'s bucket), plus the sizes of those whose bounding box holds `p`.
     pub(super) fn locate(&self, p: Point, out: &mut Vec<u32>) {
         out.clear();
         if !(p.x.is_finite() && p.y.is_finite()) {
@@ -272,10 +323,10 @@ impl Cells {
         let g = &self.grid;
         let (i, j) = g.bucket(p);
         let b = j * g.nx + i;
-        for &c in &g.cells[g.first[b] as usize..g.first[b + 1] as usize] {
-            let r = self.range(c as usize);
-            if contains(&self.vertices[r], p) {
-                out.push(c);
+        for e in &g.cells[g.first[b] as usize..g.first[b + 1] as usize] {
+            let inside = e.min.x <= p.x && p.x <= e.max.x && e.min.y <= p.y && p.y <= e.max.y;
+            if inside && contains(&self.vertices[self.range(e.cell as usize)], p) {
+                out.push(e.cell);
             }
         }
         out.sort_unstable();
@@ -307,19 +358,24 @@ impl Cells {
         });
     }
 
-    /// Whether cell `c` is a dead end: exactly one link edge, no bend corner, and both
-    /// ends of the link edge vertices of the cell across (so whoever sees them sees them
-    /// from there).
+    /// Whether cell `c` is a dead end: exactly one link edge, both of its ends vertices
+    /// of the cell across (so whoever sees them sees them from there), and no bend
+    /// corner but those two. A path that enters such a cell leaves it by the same edge,
+    /// which the straight piece along the edge beats, so only a path to the goal in it
+    /// enters it (Polyanya's dead-end pruning); a bend corner elsewhere in the cell could
+    /// be the free space's only way past an obstacle touching itself there, so it keeps
+    /// the cell open.
     fn dead_end_test(&self, c: usize) -> bool {
         let r = self.range(c);
         let v = &self.vertices;
-        if r.clone().any(|k| v[k].bend != NONE) {
-            return false;
-        }
         let mut links = r.clone().filter(|&k| v[k].across != NONE);
         let (Some(k), None) = (links.next(), links.next()) else {
             return false;
         };
+        let next = if k + 1 == r.end { r.start } else { k + 1 };
+        if r.clone().any(|j| v[j].bend != NONE && j != k && j != next) {
+            return false;
+        }
         self.shared_ends(c, k)
     }
 
@@ -337,10 +393,19 @@ impl Cells {
     }
 }
 
-/// Whether the closed convex counter-clockwise polygon of `vs` holds `p` (exact).
+/// Whether the closed convex counter-clockwise polygon of `vs` holds `p` (exact: the
+/// filtered orientation test gives `orient`'s answers).
 fn contains(vs: &[Vertex], p: Point) -> bool {
     let n = vs.len();
-    n >= 3 && (0..n).all(|j| orient(vs[j].at, vs[(j + 1) % n].at, p) != Orientation::Right)
+    if n < 3 {
+        return false;
+    }
+    let mut a = vs[n - 1].at;
+    vs.iter().all(|v| {
+        let right = orient_filtered(a, v.at, p) == Orientation::Right;
+        a = v.at;
+        !right
+    })
 }
 
 /// The point-location grid of cells with bounding boxes `boxes` (renumbered by
@@ -390,7 +455,7 @@ fn grid(boxes: &[rcpso_geometry::Bounds], internal: &[u32], min: Point, max: Poi
     }
     first[nx * ny] = at;
     let mut fill = first.clone();
-    let mut cells = vec![0u32; at as usize];
+    let mut cells = vec![Entry { cell: 0, min, max }; at as usize];
     let mut order: Vec<usize> = (0..boxes.len()).collect();
     order.sort_by_key(|&c| internal[c]);
     for c in order {
@@ -398,7 +463,11 @@ fn grid(boxes: &[rcpso_geometry::Bounds], internal: &[u32], min: Point, max: Poi
         for j in js {
             for i in is.clone() {
                 let slot = &mut fill[j * nx + i];
-                cells[*slot as usize] = internal[c];
+                cells[*slot as usize] = Entry {
+                    cell: internal[c],
+                    min: boxes[c].min,
+                    max: boxes[c].max,
+                };
                 *slot += 1;
             }
         }

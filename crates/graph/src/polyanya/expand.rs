@@ -8,9 +8,10 @@ use super::cells::{self, Cells, NONE, to_u32};
 use super::{Kind, Node, Open, Root, Scratch, dist};
 use crate::visibility::{Ray, clip, in_cone, meet, orient_filtered, turn};
 
-/// Expands node `at`: the goal if in view (onto the open list), new roots at the bend
-/// corners in view (onto the open list), and the cones through the cell's links (into
-/// `s.batch`).
+/// Expands node `at`: the goal if in view (onto the open list, and nothing else), else
+/// new roots at the bend corners in view (onto the open list) and the cones through the
+/// cell's links (into `s.batch`, with the vertices of the edge each crosses; their f is
+/// computed only if they go onto the open list, see [`through`]).
 pub(super) fn expand(cells: &Cells, s: &mut Scratch, at: u32, goal: Point) {
     let n = s.nodes[at as usize];
     let root = s.roots[n.root as usize];
@@ -22,8 +23,13 @@ pub(super) fn expand(cells: &Cells, s: &mut Scratch, at: u32, goal: Point) {
         Some(cone) => in_cone(q, cone, x),
     };
     if s.goal_cell[cell] && (n.cone.is_none() || visible(goal)) {
+        // The goal in view: nothing else from here is shorter (a bend or a cone through
+        // a link has f = g + a length from q to the goal through a point, at least the
+        // straight one), and of equal f the goal pops first, so the rest is never
+        // expanded before the search ends.
         s.open
             .push(Open::new(root.g + dist(q, goal), (Kind::Goal, at)));
+        return;
     }
     if let (Some(cone), false) = (n.cone, n.wedge)
         && n.entry != NONE
@@ -33,8 +39,11 @@ pub(super) fn expand(cells: &Cells, s: &mut Scratch, at: u32, goal: Point) {
     }
     let entered = |k: usize| {
         let v = cells.vertices[k];
-        n.link != NONE && v.link == n.link && v.shared
+        n.link != NONE && v.link == n.link && v.shared()
     };
+    // A lonely corner is skipped where the ray to it surely arrives through the cell's
+    // angle there: from a root in the cell (the start's cells, a bend's views).
+    let skip_lonely = s.lonely_ok && n.link == NONE;
     for k in range.clone() {
         let v = cells.vertices[k];
         let id = v.bend;
@@ -44,7 +53,12 @@ pub(super) fn expand(cells: &Cells, s: &mut Scratch, at: u32, goal: Point) {
             k - 1
         };
         // The ends of the link the cone came in by were in the parent's view already.
-        if id != NONE && id != root.corner && !entered(k) && !entered(previous) {
+        if id != NONE
+            && id != root.corner
+            && !(skip_lonely && v.lonely())
+            && !entered(k)
+            && !entered(previous)
+        {
             let x = v.at;
             let g = root.g + dist(q, x);
             if g < s.best[id as usize]
@@ -54,7 +68,7 @@ pub(super) fn expand(cells: &Cells, s: &mut Scratch, at: u32, goal: Point) {
                 bend(s, at, id, x, turn, g, goal);
             }
         }
-        if v.across == NONE || v.link == n.link || (v.dead && !s.goal_cell[v.across as usize]) {
+        if v.across == NONE || v.link == n.link || (v.dead() && !s.goal_cell[v.across as usize]) {
             continue;
         }
         let j = if k + 1 == range.end {
@@ -66,9 +80,7 @@ pub(super) fn expand(cells: &Cells, s: &mut Scratch, at: u32, goal: Point) {
         let Some(cone) = clip(q, n.cone, n.wedge, a, b) else {
             continue;
         };
-        let f = root.g + through(q, cone, a, b, goal);
         s.batch.push((
-            f,
             Node {
                 cell: v.across,
                 link: v.link,
@@ -78,6 +90,7 @@ pub(super) fn expand(cells: &Cells, s: &mut Scratch, at: u32, goal: Point) {
                 wedge: false,
                 entry: v.back(),
             },
+            (to_u32(k), to_u32(j)),
         ));
     }
 }
@@ -110,7 +123,7 @@ fn expand_cone(
     let root = s.roots[n.root as usize];
     let q = root.at;
     let range = cells.range(n.cell as usize);
-    let vs = &cells.vertices[range];
+    let vs = &cells.vertices[range.clone()];
     let m = vs.len();
     // From an edge: the vertices strictly between its right end and its left end
     // (counter-clockwise) face the cone. From a vertex (the root): all others do, and
@@ -131,6 +144,7 @@ fn expand_cone(
     };
     let here = Here {
         cells,
+        base: to_u32(range.start),
         at,
         node: n,
         root,
@@ -209,6 +223,8 @@ fn expand_cone(
 /// What [`expand_cone`] expands: the node, its root and cone, and the goal.
 struct Here<'c> {
     cells: &'c Cells,
+    /// Where the cell's vertices start.
+    base: u32,
     at: u32,
     node: Node,
     root: Root,
@@ -241,6 +257,7 @@ impl Here<'_> {
         if id != NONE
             && id != self.root.corner
             && !entry_end
+            && !(s.lonely_ok && v.lonely())
             && pr != Orientation::Right
             && pl != Orientation::Left
         {
@@ -255,7 +272,7 @@ impl Here<'_> {
         if own
             || v.link == self.node.link
             || v.across == NONE
-            || (v.dead && !s.goal_cell[v.across as usize])
+            || (v.dead() && !s.goal_cell[v.across as usize])
         {
             return;
         }
@@ -275,9 +292,7 @@ impl Here<'_> {
             if keep_r { r } else { Ray::To(a) },
             if keep_l { l } else { Ray::To(b) },
         );
-        let f = self.root.g + through(q, cone, a, b, goal);
         s.batch.push((
-            f,
             Node {
                 cell: v.across,
                 link: v.link,
@@ -287,6 +302,7 @@ impl Here<'_> {
                 wedge: false,
                 entry: v.back(),
             },
+            (self.base + to_u32(i), self.base + to_u32(j)),
         ));
     }
 }
@@ -426,7 +442,7 @@ fn half_plane(x: Point, (r, l): (Ray, Ray), w: Point, u: Point) -> Cut {
 /// The length from `q` to `t` through the interval of edge `a -> b` that the cone
 /// `(r, l)` from `q` crosses, `t` mirrored across the edge's line when on `q`'s side
 /// (the paper's heuristic; floating point, a lower bound up to rounding).
-fn through(q: Point, (r, l): (Ray, Ray), a: Point, b: Point, t: Point) -> f64 {
+pub(super) fn through(q: Point, (r, l): (Ray, Ray), a: Point, b: Point, t: Point) -> f64 {
     let e = b - a;
     let cross = |p: Point| e.x * (p.y - a.y) - e.y * (p.x - a.x);
     let (cq, ct) = (cross(q), cross(t));

@@ -9,7 +9,9 @@
 //! Nodes are expanded in order of f = g + h: g is the length to the root, h the length
 //! from the root through the interval to the goal (the goal mirrored across the link's
 //! line when it is on the root's side), a lower bound, so the first goal popped is the
-//! optimum. Expanding a node pushes its cone through the links of its cell (the
+//! optimum. A node that sees the goal pushes the goal and nothing else (all else from
+//! it is at least as long, and of equal f the goal pops first). Expanding another node
+//! pushes its cone through the links of its cell (the
 //! observable successors); every bend corner (a reflex corner of the free space) the
 //! cone sees along a ray that touches the obstacle there, rather than running into it,
 //! becomes a new root (the non-observable successors: the view from the ray's
@@ -18,9 +20,12 @@
 //! (f = g + its distance to the goal); its views are made when it comes off the list.
 //! Pruning, as in the paper: a corner becomes a root again only when reached by a
 //! strictly shorter g (root-level pruning; its older nodes are dropped when popped);
-//! cells that lead nowhere (one link, no bend corner, not the goal's) are not entered
-//! (dead ends); and a node with a single successor from the same root is expanded at
-//! once, without the open list (intermediate expansions).
+//! cells that lead nowhere (one link, no bend corner but its ends, not the goal's) are
+//! not entered (dead ends), and a corner with a single cell round it that is not a dead
+//! end (its angle there not straight) is never a root unless the start or the goal is
+//! in a dead end (the view on past it misses that cell); and a node with a single
+//! successor from the same root is expanded at once, without the open list
+//! (intermediate expansions).
 //!
 //! Every topological decision (which side, which cone) is an exact orientation test on
 //! input points: cone bounds are rays from the root through mesh vertices (or away from
@@ -41,7 +46,7 @@ mod open;
 
 pub(crate) use cells::Cells;
 use cells::{NONE, to_u32};
-use expand::{expand, views};
+use expand::{expand, through, views};
 use open::{Kind, Open};
 
 /// A root: where a path piece starts, the corner there (`NONE` for the start), the
@@ -118,8 +123,13 @@ pub(crate) struct Scratch {
     touched: Vec<u32>,
     /// Per cell: whether it holds the goal.
     goal_cell: Vec<bool>,
-    /// Successors of the node being expanded: (f, node).
-    batch: Vec<(f64, Node)>,
+    /// Whether neither the start nor the goal is in a dead end: lonely corners
+    /// ([`cells::Vertex::lonely`]) are then never bends.
+    lonely_ok: bool,
+    /// Successors of the node being expanded, each with the vertices (indices into
+    /// [`Cells`]' vertices) of the edge its cone crosses (a single one is expanded at
+    /// once, without its f).
+    batch: Vec<(Node, (u32, u32))>,
     /// Nodes to expand now (a bend's views).
     stack: Vec<u32>,
     /// The work units done in this query.
@@ -216,6 +226,10 @@ pub(crate) fn search(
         for &c in &goal_cells {
             s.goal_cell[c as usize] = true;
         }
+        s.lonely_ok = !start_cells
+            .iter()
+            .chain(&goal_cells)
+            .any(|&c| cells.dead_end[c as usize]);
         let found = run(cells, s, start, &start_cells, goal, limits);
         for &c in &goal_cells {
             s.goal_cell[c as usize] = false;
@@ -362,7 +376,7 @@ fn expand_all(
             }
             // A single successor from the same root: expand it at once.
             match s.batch.as_slice() {
-                [(_, only)] if only.root == n.root => {
+                [(only, _)] if only.root == n.root => {
                     let only = *only;
                     s.batch.clear();
                     s.nodes.push(only);
@@ -370,7 +384,13 @@ fn expand_all(
                 }
                 _ => {
                     let batch = std::mem::take(&mut s.batch);
-                    for &(f, child) in &batch {
+                    for &(child, (a, b)) in &batch {
+                        let root = s.roots[child.root as usize];
+                        let (a, b) = (cells.vertices[a as usize].at, cells.vertices[b as usize].at);
+                        let f = match child.cone {
+                            Some(cone) => root.g + through(root.at, cone, a, b, goal),
+                            None => root.g,
+                        };
                         push(s, f, child);
                     }
                     s.batch = batch;
