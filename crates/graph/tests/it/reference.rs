@@ -2,8 +2,10 @@
 //! against the previous search kept as a reference ([`visibility_graph_shortest_path`]:
 //! A* over the reduced visibility graph), on random maps decomposed by MAKLINK and by
 //! the triangulation, between the maps' own start and goal and random free points:
-//! the same points bit for bit (the optimum is unique on these maps), hence the same
-//! length, and the same corridor of links.
+//! the same points bit for bit, hence the same length, and the same corridor of links,
+//! where the optimum is unique; where two ways are equally short (a tie in exact
+//! arithmetic, as round a symmetric obstacle: regression `reference.txt`), either
+//! search may take either, and the lengths must agree to rounding.
 
 use proptest::prelude::*;
 use rcpso_geometry::{Decomposition, Point};
@@ -19,8 +21,23 @@ fn compare(dec: &Decomposition, pairs: &[(Point, Point)]) -> Result<usize, TestC
         let new = navigator.shortest_path(s, g);
         let old = visibility_graph_shortest_path(dec, s, g);
         match (new, old) {
+            (Ok(new), Ok(old)) if new.points != old.points => {
+                // A tie: the sums of the same segment lengths in another order.
+                prop_assert!(
+                    (new.length - old.length).abs() <= 1e-12 * new.length,
+                    "from {:?} to {:?}: {:?} ({}) against {:?} ({})",
+                    s,
+                    g,
+                    new.points,
+                    new.length,
+                    old.points,
+                    old.length
+                );
+                let through = exact_corridor(&new.corridor).unwrap();
+                prop_assert!((through.length - new.length).abs() <= 1e-9 * (1.0 + new.length));
+                bent += 1;
+            }
             (Ok(new), Ok(old)) => {
-                prop_assert_eq!(&new.points, &old.points, "from {:?} to {:?}", s, g);
                 prop_assert_eq!(new.length.to_bits(), old.length.to_bits());
                 prop_assert_eq!(&new.links, &old.links, "from {:?} to {:?}", s, g);
                 let through = exact_corridor(&new.corridor).unwrap();
