@@ -14,7 +14,9 @@
 //! first alternates from pass to pass); a query's time is its best over the passes. It
 //! prints per mesh the mean and median per query of each side and their ratio (rcpso /
 //! polyanya), and checks that every length agrees within 10⁻⁶ relative (both "no path"
-//! agrees too), exiting with status 1 if one does not.
+//! agrees too), exiting with status 1 if one does not; then each side's preprocessing,
+//! best of 3 (rcpso: the mesh's text to cells and a [`Navigator`]; polyanya: the bytes
+//! to its mesh).
 //!
 //! `--only rcpso` (or `polyanya`) runs that side alone, for `perf record`.
 #![allow(
@@ -31,7 +33,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use glam::Vec2;
-use rcpso_benches::meshes::{MeshCase, load_mesh, mesh_cases};
+use rcpso_benches::meshes::{MeshCase, load_mesh, mesh_cases, mesh_decomposition};
 use rcpso_geometry::Point;
 use rcpso_graph::Navigator;
 
@@ -141,13 +143,24 @@ fn us(s: f64) -> String {
     }
 }
 
+/// The best wall-clock time of `passes` runs of `f`, in seconds.
+fn best_of(passes: usize, mut f: impl FnMut()) -> f64 {
+    (0..passes)
+        .map(|_| {
+            let start = Instant::now();
+            f();
+            start.elapsed().as_secs_f64()
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
 fn main() {
     let o = options();
     println!("load average at the start: {}", load());
     println!(
-        "| mesh | queries | rcpso mean | rcpso median | polyanya mean | polyanya median | ratio of medians | ratio of means | lengths |"
+        "| mesh | queries | rcpso mean | rcpso median | polyanya mean | polyanya median | ratio of medians | ratio of means | lengths | rcpso build | polyanya build |"
     );
-    println!("|---|---|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|");
     let mut all_agree = true;
     for case in cases(&o.names) {
         let loaded = load_mesh(&case, o.random);
@@ -158,6 +171,19 @@ fn main() {
         };
         let queries: Vec<(Point, Point)> = loaded.queries.iter().step_by(step).copied().collect();
         let navigator = Navigator::new(&loaded.decomposition).expect("a consistent mesh");
+        // Preprocessing, best of 3: the mesh text to cells and a navigator; the bytes to
+        // the crate's mesh.
+        let text = std::str::from_utf8(&loaded.bytes).expect("a text mesh");
+        let build_ours = best_of(3, || {
+            let decomposition = mesh_decomposition(text);
+            black_box(Navigator::new(&decomposition).is_ok());
+        });
+        let build_peer = best_of(3, || {
+            let mesh: polyanya::Mesh = polyanya::PolyanyaFile::from_bytes(&loaded.bytes)
+                .try_into()
+                .expect("polyanya reads the mesh");
+            black_box(mesh);
+        });
         let peer: polyanya::Mesh = polyanya::PolyanyaFile::from_bytes(&loaded.bytes)
             .try_into()
             .expect("polyanya reads the mesh");
@@ -249,7 +275,7 @@ fn main() {
             format!("{disagree} DISAGREE (max {worst:.1e})")
         };
         println!(
-            "| {} | {} | {} us | {} us | {} us | {} us | {:.2} | {:.2} | {lengths} |",
+            "| {} | {} | {} us | {} us | {} us | {} us | {:.2} | {:.2} | {lengths} | {:.1} ms | {:.1} ms |",
             case.name,
             queries.len(),
             us(ar),
@@ -257,7 +283,9 @@ fn main() {
             us(ap),
             us(mp),
             mr / mp,
-            ar / ap
+            ar / ap,
+            build_ours * 1e3,
+            build_peer * 1e3
         );
     }
     println!("load average at the end: {}", load());
