@@ -157,6 +157,9 @@ pub struct Acs {
     costs: Vec<f64>,
     /// The last [`Solver::init`] succeeded: `next_iter` has a colony to run.
     ready: bool,
+    /// The local search's coordinates due in this sweep and in the next (scratch).
+    due: Vec<usize>,
+    later: Vec<usize>,
 }
 
 impl Acs {
@@ -183,6 +186,8 @@ impl Acs {
             scores: Vec::new(),
             costs: Vec::new(),
             ready: false,
+            due: Vec::new(),
+            later: Vec::new(),
         })
     }
 
@@ -241,30 +246,87 @@ impl Acs {
     }
 
     /// First-improvement local search on `self.tour` (cost `cost`): move one coordinate
-    /// one point while that helps. Returns the new cost and the moves tried.
+    /// one point while that helps, in sweeps over the coordinates in order (each tries
+    /// one point down, then one up, and takes the first that lowers the cost), until a
+    /// sweep moves nothing. Returns the new cost and the moves tried.
+    ///
+    /// Only the coordinates that could move are looked at: one whose last look moved
+    /// nothing, with it and its two neighbours unchanged since, would move nothing
+    /// again. A move makes its coordinate and the one before it due in the next sweep,
+    /// the one after it in this sweep. The moves, their order and so the cost's bits are
+    /// those of looking at every coordinate in every sweep, and so is the count of
+    /// moves tried (a coordinate passed over counts the moves it would have tried).
+    ///
+    /// # Complexity
+    /// O(d + moves) looks (the plain sweeps: O(d × sweeps)), plus O(1) a sweep.
     fn improve(&mut self, mut cost: f64) -> (f64, u64) {
+        let (d, k) = (self.d, self.k);
+        let valid = |m: usize| u64::from(m > 0) + u64::from(m + 1 < k);
+        // The moves a sweep would try if nothing moved.
+        let mut all: u64 = self.tour.iter().map(|&m| valid(m)).sum();
+        let mut due = std::mem::take(&mut self.due);
+        let mut later = std::mem::take(&mut self.later);
+        due.clear();
+        due.extend(0..d);
+        later.clear();
         let mut tried = 0;
-        let mut improved = true;
-        while improved {
-            improved = false;
-            for j in 0..self.d {
+        loop {
+            let mut sweep = all;
+            let mut improved = false;
+            let (mut i, mut after) = (0, None);
+            loop {
+                // The coordinate after the last move, or else the next one due (every
+                // one still due comes after the last looked at).
+                let j = match (after.take(), due.get(i).copied()) {
+                    (Some(a), q) => {
+                        if q == Some(a) {
+                            i += 1;
+                        }
+                        a
+                    }
+                    (None, Some(q)) => {
+                        i += 1;
+                        q
+                    }
+                    (None, None) => break,
+                };
                 let m = self.tour[j];
                 let here = self.around(j, m);
-                for next in [m.wrapping_sub(1), m + 1] {
-                    if next >= self.k {
+                for (first, next) in [(true, m.wrapping_sub(1)), (false, m + 1)] {
+                    if next >= k {
                         continue;
                     }
-                    tried += 1;
                     let there = self.around(j, next);
                     if there < here {
                         self.tour[j] = next;
                         cost += there - here;
                         improved = true;
+                        if first && valid(m) == 2 {
+                            // Moved on its first try: the second was not made.
+                            sweep -= 1;
+                        }
+                        all = all - valid(m) + valid(next);
+                        for q in [j.wrapping_sub(1), j] {
+                            if q < d && later.last().is_none_or(|&l| l < q) {
+                                later.push(q);
+                            }
+                        }
+                        if j + 1 < d {
+                            after = Some(j + 1);
+                        }
                         break;
                     }
                 }
             }
+            tried += sweep;
+            if !improved {
+                break;
+            }
+            std::mem::swap(&mut due, &mut later);
+            later.clear();
         }
+        self.due = due;
+        self.later = later;
         (cost, tried)
     }
 
@@ -381,6 +443,11 @@ impl<P: LegProblem + ?Sized> Solver<P> for Acs {
         // Greedy tour for τ0 (and as the first best so far).
         self.tour.clear();
         self.tour.resize(d, 0);
+        // The local search's scratch, at its largest (no allocation while it runs).
+        self.due.clear();
+        self.due.reserve(d);
+        self.later.clear();
+        self.later.reserve(d);
         let mut prev = 0;
         let mut greedy = 0.0;
         for j in 0..d {
@@ -563,6 +630,61 @@ mod tests {
                 let out = acs(&p, &config, 2, &mut ()).unwrap_or_else(|e| panic!("{e}"));
                 assert!((out.best_cost - exact).abs() < 1e-12, "{config:?}: {out:?}");
                 assert!((p.cost(&out.best_position) - out.best_cost).abs() < 1e-12);
+            }
+        }
+    }
+
+    /// The plain local search, every coordinate looked at in every sweep.
+    fn improve_plainly(colony: &mut Acs, mut cost: f64) -> (f64, u64) {
+        let mut tried = 0;
+        let mut improved = true;
+        while improved {
+            improved = false;
+            for j in 0..colony.d {
+                let m = colony.tour[j];
+                let here = colony.around(j, m);
+                for next in [m.wrapping_sub(1), m + 1] {
+                    if next >= colony.k {
+                        continue;
+                    }
+                    tried += 1;
+                    let there = colony.around(j, next);
+                    if there < here {
+                        colony.tour[j] = next;
+                        cost += there - here;
+                        improved = true;
+                        break;
+                    }
+                }
+            }
+        }
+        (cost, tried)
+    }
+
+    #[test]
+    fn the_local_search_moves_as_the_plain_sweeps_do() {
+        use rand::Rng;
+        let mut rng = <ChaCha8Rng as rand::SeedableRng>::seed_from_u64(3);
+        for (d, k) in [(1, 2), (5, 3), (40, 11), (300, 11), (60, 41)] {
+            let targets: Vec<f64> = (0..d).map(|_| rng.random::<f64>()).collect();
+            let p = Chain(targets);
+            let config = AcsConfig {
+                points: k,
+                ..AcsConfig::default()
+            };
+            let mut colony = Acs::new(config).unwrap_or_else(|e| panic!("{e}"));
+            colony.init(&p, &mut rng).unwrap_or_else(|e| panic!("{e}"));
+            for _ in 0..20 {
+                let start: Vec<usize> = (0..d).map(|_| rng.random_range(0..k)).collect();
+                let mut plain = colony.clone();
+                colony.tour.clone_from(&start);
+                plain.tour.clone_from(&start);
+                let cost = 100.0;
+                let (a, tried_a) = colony.improve(cost);
+                let (b, tried_b) = improve_plainly(&mut plain, cost);
+                assert_eq!(colony.tour, plain.tour, "d {d}, k {k}");
+                assert_eq!(a.to_bits(), b.to_bits(), "d {d}, k {k}");
+                assert_eq!(tried_a, tried_b, "d {d}, k {k}");
             }
         }
     }

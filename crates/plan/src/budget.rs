@@ -16,8 +16,10 @@
 //!
 //! On the 2-core development machine (release build) a unit costs 2–6 ns of CPU time
 //! (RCPSO 6, basic PSO 2, ACS 1.7): on the 2,500-link corridor round a 5,000-vertex
-//! circle, RCPSO with the paper's settings (3·10⁷ units) takes 0.2 s, and ACS (1.3·10¹⁰
-//! units, refused by default) about 30 s.
+//! circle, RCPSO with the paper's settings (3·10⁷ units) takes 0.2 s. ACS is counted
+//! 1.3·10¹⁰ units there (refused by default) but takes 0.2–0.3 s when let run: its local
+//! search looks only at the coordinates that could move, while counting the tries of
+//! the plain sweeps, which this formula bounds (16 s when it looked at all of them).
 //!
 //! ```
 //! use rcpso_plan::{Algorithm, PlanSettings, budget};
