@@ -11,8 +11,12 @@
 //! separately. The example `versus` runs the same queries alternately and gives medians.
 #![allow(missing_docs, clippy::expect_used, clippy::print_stderr)]
 
+#[path = "../common/peer.rs"]
+mod peer;
+
+use peer::{peer_mesh, peer_queries};
+
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use glam::Vec2;
 use rcpso_benches::meshes::{load_mesh, mesh_cases, mesh_decomposition};
 use rcpso_geometry::Point;
 use rcpso_graph::Navigator;
@@ -43,18 +47,8 @@ fn bench_queries(c: &mut Criterion) {
                     .sum::<f64>()
             })
         });
-        let peer: polyanya::Mesh = polyanya::PolyanyaFile::from_bytes(&loaded.bytes)
-            .try_into()
-            .expect("polyanya reads the mesh");
-        let peer_points: Vec<(Vec2, Vec2)> = points
-            .iter()
-            .map(|(s, g)| {
-                (
-                    Vec2::new(s.x as f32, s.y as f32),
-                    Vec2::new(g.x as f32, g.y as f32),
-                )
-            })
-            .collect();
+        let peer = peer_mesh(&loaded.bytes);
+        let peer_points = peer_queries(&points);
         group.bench_function("polyanya", |b| {
             b.iter(|| {
                 peer_points

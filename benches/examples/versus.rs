@@ -28,11 +28,15 @@
     clippy::needless_range_loop
 )]
 
+#[path = "../common/peer.rs"]
+mod peer;
+
+use peer::{peer_mesh, peer_queries};
+
 use std::hint::black_box;
 use std::path::PathBuf;
 use std::time::Instant;
 
-use glam::Vec2;
 use rcpso_benches::meshes::{MeshCase, load_mesh, mesh_cases, mesh_decomposition};
 use rcpso_geometry::Point;
 use rcpso_graph::Navigator;
@@ -179,23 +183,10 @@ fn main() {
             black_box(Navigator::new(&decomposition).is_ok());
         });
         let build_peer = best_of(3, || {
-            let mesh: polyanya::Mesh = polyanya::PolyanyaFile::from_bytes(&loaded.bytes)
-                .try_into()
-                .expect("polyanya reads the mesh");
-            black_box(mesh);
+            black_box(peer_mesh(&loaded.bytes));
         });
-        let peer: polyanya::Mesh = polyanya::PolyanyaFile::from_bytes(&loaded.bytes)
-            .try_into()
-            .expect("polyanya reads the mesh");
-        let peer_queries: Vec<(Vec2, Vec2)> = queries
-            .iter()
-            .map(|(s, g)| {
-                (
-                    Vec2::new(s.x as f32, s.y as f32),
-                    Vec2::new(g.x as f32, g.y as f32),
-                )
-            })
-            .collect();
+        let peer = peer_mesh(&loaded.bytes);
+        let peer_queries = peer_queries(&queries);
         let ours = |i: usize| {
             let (s, g) = queries[i];
             navigator.shortest_path(s, g).ok().map(|p| p.length)
