@@ -248,7 +248,8 @@ impl Acs {
     /// First-improvement local search on `self.tour` (cost `cost`): move one coordinate
     /// one point while that helps, in sweeps over the coordinates in order (each tries
     /// one point down, then one up, and takes the first that lowers the cost), until a
-    /// sweep moves nothing. Returns the new cost and the moves tried.
+    /// sweep moves nothing, or until the sweep in which the moves reach
+    /// [`Acs::move_cap`]. Returns the new cost and the moves tried.
     ///
     /// Only the coordinates that could move are looked at: one whose last look moved
     /// nothing, with it and its two neighbours unchanged since, would move nothing
@@ -258,7 +259,9 @@ impl Acs {
     /// moves tried (a coordinate passed over counts the moves it would have tried).
     ///
     /// # Complexity
-    /// O(d + moves) looks (the plain sweeps: O(d × sweeps)), plus O(1) a sweep.
+    /// O(d + moves) looks (the plain sweeps: O(d × sweeps)), plus O(1) a sweep: at most
+    /// d + 3 × (cap + d) looks, since a move makes at most three coordinates due and a
+    /// sweep moves each coordinate at most once.
     fn improve(&mut self, mut cost: f64) -> (f64, u64) {
         let (d, k) = (self.d, self.k);
         let valid = |m: usize| u64::from(m > 0) + u64::from(m + 1 < k);
@@ -270,6 +273,7 @@ impl Acs {
         due.extend(0..d);
         later.clear();
         let mut tried = 0;
+        let (mut moves, cap) = (0, Self::move_cap(d, k));
         loop {
             let mut sweep = all;
             let mut improved = false;
@@ -301,6 +305,7 @@ impl Acs {
                         self.tour[j] = next;
                         cost += there - here;
                         improved = true;
+                        moves += 1;
                         if first && valid(m) == 2 {
                             // Moved on its first try: the second was not made.
                             sweep -= 1;
@@ -319,7 +324,7 @@ impl Acs {
                 }
             }
             tried += sweep;
-            if !improved {
+            if !improved || moves >= cap {
                 break;
             }
             std::mem::swap(&mut due, &mut later);
@@ -328,6 +333,13 @@ impl Acs {
         self.due = due;
         self.later = later;
         (cost, tried)
+    }
+
+    /// The moves after which the local search stops at the end of its sweep: 4 × d × k,
+    /// four times a walk of every coordinate across its whole grid (never reached on
+    /// the paper's runs).
+    pub const fn move_cap(d: usize, k: usize) -> usize {
+        4usize.saturating_mul(d).saturating_mul(k)
     }
 
     /// Builds one tour into `self.tour` (with local pheromone updates) and returns its cost.
@@ -638,7 +650,8 @@ mod tests {
     fn improve_plainly(colony: &mut Acs, mut cost: f64) -> (f64, u64) {
         let mut tried = 0;
         let mut improved = true;
-        while improved {
+        let mut moves = 0;
+        while improved && moves < Acs::move_cap(colony.d, colony.k) {
             improved = false;
             for j in 0..colony.d {
                 let m = colony.tour[j];
@@ -653,6 +666,7 @@ mod tests {
                         colony.tour[j] = next;
                         cost += there - here;
                         improved = true;
+                        moves += 1;
                         break;
                     }
                 }

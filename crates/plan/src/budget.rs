@@ -9,17 +9,17 @@
 //! - RCPSO and basic PSO: particles × iterations × links (each particle evaluates a
 //!   path through every link in every iteration);
 //! - ACS: grid points (links × points per link) × (ants × iterations + points) for
-//!   tabulating the grid's legs and building the tours, plus ants × iterations × links²
-//!   for the local search when it is on (a pass of the search tries every link; the
-//!   passes an ant needs grow with the links, we count one per link);
+//!   tabulating the grid's legs and building the tours, plus ants × iterations × links ×
+//!   (12 × points + 4) for the local search when it is on (it looks at a link only
+//!   when it could move, at most links + 3 × (moves + links) times a tour, and stops
+//!   after 4 × links × points moves: `rcpso_optimizer::Acs::move_cap`);
 //! - the exact optimum: links (the funnel is linear).
 //!
-//! On the 2-core development machine (release build) a unit costs 2–6 ns of CPU time
-//! (RCPSO 6, basic PSO 2, ACS 1.7): on the 2,500-link corridor round a 5,000-vertex
-//! circle, RCPSO with the paper's settings (3·10⁷ units) takes 0.2 s. ACS is counted
-//! 1.3·10¹⁰ units there (refused by default) but takes 0.2–0.3 s when let run: its local
-//! search looks only at the coordinates that could move, while counting the tries of
-//! the plain sweeps, which this formula bounds (16 s when it looked at all of them).
+//! On the 2-core development machine (release build) a unit costs 0.3–6 ns of CPU time
+//! (RCPSO 6, basic PSO 2, ACS 0.3): on the 2,500-link corridor round a 5,000-vertex
+//! circle, RCPSO with the paper's settings (3·10⁷ units) takes 0.2 s, ACS (7.2·10⁸
+//! units, a bound its local search stays far below) 0.2–0.3 s (16 s, counted 1.3·10¹⁰,
+//! when the local search looked at every link in every sweep).
 //!
 //! ```
 //! use rcpso_plan::{Algorithm, PlanSettings, budget};
@@ -28,11 +28,14 @@
 //! let rcpso = PlanSettings::default();
 //! assert_eq!(budget::work(&rcpso, 9), 60 * 200 * 9);
 //! let acs = PlanSettings { algorithm: Algorithm::Acs, ..rcpso };
-//! assert_eq!(budget::work(&acs, 9), 9 * 11 * (10 * 200 + 11) + 10 * 200 * 9 * 9);
+//! assert_eq!(budget::work(&acs, 9), 9 * 11 * (10 * 200 + 11) + 10 * 200 * 9 * (12 * 11 + 4));
 //! assert!(budget::check(&acs, 9).is_ok());
-//! // ACS on 2,500 links is over the default budget; RCPSO is not.
-//! assert!(budget::check(&acs, 2_500).is_err());
+//! // Both on 2,500 links are within the default budget; ACS with 2,000 iterations not.
+//! assert!(budget::check(&acs, 2_500).is_ok());
 //! assert!(budget::check(&rcpso, 2_500).is_ok());
+//! let mut long = acs.clone();
+//! long.acs.iterations = 2_000;
+//! assert!(budget::check(&long, 2_500).is_err());
 //! ```
 
 use crate::error::PlanningError;
@@ -40,7 +43,7 @@ use crate::settings::{Algorithm, PlanSettings};
 
 /// The default of [`PlanSettings::max_work`]: 10⁹ units, at most about 6 s of CPU time
 /// in a release build on the 2-core development machine. The paper's runs need at most
-/// 3.6·10⁵ (ACS on the nine-link corridor), RCPSO on a 100-link corridor 1.2·10⁶.
+/// 2.6·10⁶ (ACS on the nine-link corridor), RCPSO on a 100-link corridor 1.2·10⁶.
 pub const DEFAULT_MAX_WORK: u64 = 1_000_000_000;
 
 /// How [`work`] counts for `algorithm`, in words (for messages).
@@ -49,8 +52,8 @@ pub fn formula(algorithm: Algorithm) -> &'static str {
         Algorithm::Exact => "links",
         Algorithm::Rcpso | Algorithm::Pso => "particles × iterations × links",
         Algorithm::Acs => {
-            "links × points × (ants × iterations + points) + ants × iterations × links² \
-             for the local search"
+            "links × points × (ants × iterations + points) + ants × iterations × links × \
+             (12 × points + 4) for the local search"
         }
     }
 }
@@ -73,7 +76,9 @@ pub fn work(settings: &PlanSettings, links: usize) -> u64 {
             let tours = (acs.ants as u64).saturating_mul(acs.iterations as u64);
             let grid = l.saturating_mul(k);
             let search = if acs.local_search {
-                tours.saturating_mul(l).saturating_mul(l)
+                tours
+                    .saturating_mul(l)
+                    .saturating_mul(k.saturating_mul(12).saturating_add(4))
             } else {
                 0
             };
@@ -129,10 +134,12 @@ mod tests {
     }
 
     #[test]
-    fn acs_on_2500_links_is_refused_before_it_runs() {
+    fn acs_with_2000_iterations_on_2500_links_is_refused_before_it_runs() {
         let corridor = long_corridor(2_500);
-        let err = optimize(&corridor, &acs()).unwrap_err();
-        let expected = 2_500 * 11 * (2_000 + 11) + 2_000 * 2_500 * 2_500;
+        let mut settings = acs();
+        settings.acs.iterations = 2_000;
+        let err = optimize(&corridor, &settings).unwrap_err();
+        let expected = 2_500 * 11 * (20_000 + 11) + 20_000 * 2_500 * (12 * 11 + 4);
         match err {
             PlanningError::OverBudget {
                 algorithm,
@@ -147,7 +154,7 @@ mod tests {
             }
             e => panic!("{e}"),
         }
-        let message = optimize(&corridor, &acs()).unwrap_err().to_string();
+        let message = optimize(&corridor, &settings).unwrap_err().to_string();
         assert!(message.contains(&expected.to_string()), "{message}");
         assert!(message.contains("1000000000"), "{message}");
         assert!(message.contains("max_work"), "{message}");
@@ -167,8 +174,10 @@ mod tests {
         settings.max_work = need;
         let (result, _, _) = optimize(&corridor, &settings).unwrap();
         assert_eq!(result.p.len(), 2_500);
-        // The local search's tries stay within what is counted for it.
-        assert!(result.evaluations <= 10 * 2_500 * 2_500 + 10 + 1);
+        // The local search's tries (those of the plain sweeps, which it counts) stay
+        // within the plain sweeps' bound, a try per link and sweep, a sweep per move.
+        let cap = rcpso_optimizer::Acs::move_cap(2_500, 11) as u64;
+        assert!(result.evaluations <= 10 * 2 * 2_500 * (cap + 2_500 + 1) + 10 + 1);
     }
 
     #[test]

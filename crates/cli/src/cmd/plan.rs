@@ -100,7 +100,8 @@ pub(crate) struct Args {
     #[arg(long, default_value_t = DEFAULT_W_MAX)]
     w_max: f64,
     /// The most work units the optimizer may do (RCPSO, PSO: particles × iterations ×
-    /// links; ACS: links × 11 × (ants × iterations + 11) + ants × iterations × links²);
+    /// links; ACS: links × 11 × (ants × iterations + 11) + ants × iterations × links ×
+    /// 136);
     /// a run over it is refused before it starts (exit 2). The global search has the
     /// same budget in search nodes and view cones, and stops with exit 2 past it.
     #[arg(long, value_name = "N", default_value_t = DEFAULT_MAX_WORK)]

@@ -7,23 +7,31 @@ use std::process::{Command, Stdio};
 use crate::{rcpso, stderr, stdout, temp_map, workspace};
 
 /// The reliability issue's adversarial map: a 5,000-vertex circle of radius 10⁻³ whose
-/// Dijkstra corridor has 2,500 wall links of length ~180 (ACS used to take 20 s on it).
+/// Dijkstra corridor has 2,500 wall links of length ~180 (ACS used to take 20 s on it;
+/// 0.2–0.3 s now, within the default budget).
 const CORRIDOR_MAP: &str = "crates/cli/tests/it/fixtures/acs-2500-link-corridor.toml";
 
 /// ACS's work on 2,500 links with 10 ants and 11 points per link, local search on.
 fn acs_work(iterations: u64) -> u64 {
     let (links, ants, points) = (2_500u64, 10u64, 11u64);
-    links * points * (ants * iterations + points) + ants * iterations * links * links
+    links * points * (ants * iterations + points) + ants * iterations * links * (12 * points + 4)
 }
 
 #[test]
-fn acs_on_a_2500_link_corridor_is_refused_with_the_number_and_the_flag() {
-    let o = rcpso(&["plan", CORRIDOR_MAP, "--optimizer", "acs"]);
+fn acs_with_2000_iterations_on_a_2500_link_corridor_is_refused_with_the_number_and_the_flag() {
+    let o = rcpso(&[
+        "plan",
+        CORRIDOR_MAP,
+        "--optimizer",
+        "acs",
+        "--iterations",
+        "2000",
+    ]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(o.stdout.is_empty());
     let err = stderr(&o);
-    let work = acs_work(200);
-    assert_eq!(work, 12_555_302_500);
+    let work = acs_work(2_000);
+    assert_eq!(work, 7_350_302_500);
     for needle in [
         "ACS on a corridor of 2500 links".to_string(),
         format!("would do {work} units of work"),
